@@ -12,8 +12,10 @@ are interpolated linearly in altitude (interpolating speed and direction would t
 through the wrong side and shrink nothing); beyond the table they are held constant.
 
 >>> w = WindProfile.constant(10.0, 270.0)
->>> [round(c, 12) for c in w.at(3000.0)]
-[10.0, -0.0]
+>>> [round(c, 12) + 0.0 for c in w.at(3000.0)]
+[10.0, 0.0]
+>>> [round(x, 9) for x in w.report(3000.0)]
+[10.0, 270.0]
 """
 
 from __future__ import annotations
@@ -45,6 +47,8 @@ def wind_report(east: float, north: float) -> tuple[float, float]:
     if speed == 0.0:
         return 0.0, 0.0
     direction = math.degrees(math.atan2(-east, -north)) % 360.0
+    if direction > 360.0 - 1e-9:  # a north wind whose east component is round-off
+        direction = 0.0
     return speed, direction
 
 
