@@ -12,22 +12,34 @@ The header names the columns ``altitude``, ``pressure`` and either
 ``temperature`` or ``density``, in any order and case, each optionally
 followed by its unit in brackets. Only SI units are accepted: ``[m]``,
 ``[Pa]``, ``[K]``, ``[kg/m^3]`` (or ``[kg/m3]``). Other columns (humidity,
-wind, ...) are ignored; blank lines and lines starting with ``#`` are
+wind, ...) are ignored by :func:`read_sounding`; blank lines and lines starting with ``#`` are
 skipped.
+
+A sounding may also give the wind: the columns ``wind_speed`` and ``wind_direction`` (the
+direction it blows *from*, degrees true), read by :func:`read_sounding_wind`. Their units may be
+any pint reads (``[kt]``, ``[m/s]``; ``[deg]`` for the direction; none is SI). A level whose
+wind cells are both blank has no wind measured and is skipped::
+
+    altitude [m],pressure [Pa],temperature [K],wind_speed [kt],wind_direction [deg]
+    1100,88600,290.2,8,240
+    1500,84500,287.9,,
+    2000,79500,284.6,15,255
 """
 
 from __future__ import annotations
 
 import csv
-import re
 from pathlib import Path
 
 from ..checks import ParameterError
 from ..models.atmosphere import TabulatedAtmosphere
 from ..models.atmosphere.soundings import COLUMN_UNITS
+from ..models.wind import WindProfile, wind_report
+from .csv_table import HEADER_CELL, data_lines, read_csv_table
 from .files import atomic_write
+from .wind_table import wind_from_columns
 
-__all__ = ["read_sounding", "write_sounding"]
+__all__ = ["read_sounding", "read_sounding_wind", "write_sounding"]
 
 _TABLE_UNITS = {
     "altitude": ("m",),
@@ -35,7 +47,6 @@ _TABLE_UNITS = {
     "temperature": ("k",),
     "density": ("kg/m^3", "kg/m3", "kg m^-3", "kg/m**3"),
 }
-_HEADER_CELL = re.compile(r"^\s*([A-Za-z_]+)\s*(?:\[\s*([^\]]*?)\s*\])?\s*$")
 
 
 def read_sounding(path: str | Path) -> TabulatedAtmosphere:
@@ -51,19 +62,14 @@ def read_sounding(path: str | Path) -> TabulatedAtmosphere:
         If the file cannot be read.
     """
     source = Path(path)
-    with source.open(newline="", encoding="utf-8-sig") as stream:
-        lines = [
-            (number, line)
-            for number, line in enumerate(stream, start=1)
-            if line.strip() and not line.lstrip().startswith("#")
-        ]
+    lines = data_lines(source)
     if not lines:
         raise ParameterError(f"{source}: atmosphere table file has no header row")
     header_number, header_line = lines[0]
     header = next(csv.reader([header_line]))
     positions: dict[str, int] = {}
     for position, cell in enumerate(header):
-        match = _HEADER_CELL.match(cell)
+        match = HEADER_CELL.match(cell)
         if match is None:
             continue
         field, unit = match.group(1).lower(), match.group(2)
@@ -105,15 +111,84 @@ def read_sounding(path: str | Path) -> TabulatedAtmosphere:
         raise ParameterError(f"{source}: {error}") from None
 
 
-def write_sounding(atmosphere: TabulatedAtmosphere, path: str | Path) -> Path:
-    """Write a profile as CSV in the format :func:`read_sounding` reads, with full precision."""
+def read_sounding_wind(path: str | Path) -> WindProfile | None:
+    """Read the wind columns of a sounding CSV file (the format above).
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The sounding; its ``altitude`` column (MSL) gives the levels.
+
+    Returns
+    -------
+    skydyn.models.wind.WindProfile or None
+        The wind at the levels that give one, its source the file's name; None if the file has
+        no wind columns, or leaves them blank on every row.
+
+    Raises
+    ------
+    skydyn.checks.ParameterError
+        One line naming the file and the line: one wind column without the other, a unit of
+        the wrong dimension, a cell that is not a number, a speed without a direction (or the
+        reverse), a speed or direction out of range, altitudes that do not rise.
+    OSError
+        If the file cannot be read.
+    """
+    table = read_csv_table(path, ("altitude", "wind_speed", "wind_direction"), "atmosphere table")
+    given = [name for name in ("wind_speed", "wind_direction") if name in table.columns]
+    if not given:
+        return None
+    if len(given) == 1:
+        other = "wind_direction" if given[0] == "wind_speed" else "wind_speed"
+        raise ParameterError(
+            f"{table.where()}: a {given[0]!r} column needs a {other!r} column; give both, or neither"
+        )
+    if "altitude" not in table.columns:
+        raise ParameterError(f"{table.where()}: no 'altitude' column for the wind's levels")
+    return wind_from_columns(table, "altitude", "wind_speed", "wind_direction", blank=True)
+
+
+def write_sounding(
+    atmosphere: TabulatedAtmosphere, path: str | Path, wind: WindProfile | None = None
+) -> Path:
+    """Write a profile as CSV in the format :func:`read_sounding` reads, with full precision.
+
+    Parameters
+    ----------
+    atmosphere : skydyn.models.atmosphere.TabulatedAtmosphere
+        The profile.
+    path : str or pathlib.Path
+        The file to write, atomically.
+    wind : skydyn.models.wind.WindProfile, optional
+        A wind to write beside it, as the columns ``wind_speed [m/s]`` and ``wind_direction
+        [deg]``: the wind's speed and direction at each of the profile's altitudes
+        (interpolated between the wind's levels and held constant beyond them).
+
+    Returns
+    -------
+    pathlib.Path
+        The written file.
+    """
     columns = atmosphere.columns()
     third = atmosphere.given
-    lines = [f"altitude [m],pressure [Pa],{third} [{COLUMN_UNITS[third]}]"]
-    lines += [
+    header = f"altitude [m],pressure [Pa],{third} [{COLUMN_UNITS[third]}]"
+    altitudes = columns["altitude"].tolist()
+    rows = [
         f"{z!r},{p!r},{q!r}"
-        for z, p, q in zip(
-            columns["altitude"].tolist(), columns["pressure"].tolist(), columns[third].tolist(), strict=True
-        )
+        for z, p, q in zip(altitudes, columns["pressure"].tolist(), columns[third].tolist(), strict=True)
     ]
-    return atomic_write(path, "\n".join(lines) + "\n")
+    if wind is not None:
+        header += ",wind_speed [m/s],wind_direction [deg]"
+        reports = [_wind_at(wind, z) for z in altitudes]
+        rows = [
+            f"{row},{speed!r},{direction!r}" for row, (speed, direction) in zip(rows, reports, strict=True)
+        ]
+    return atomic_write(path, "\n".join([header, *rows]) + "\n")
+
+
+def _wind_at(wind: WindProfile, altitude: float) -> tuple[float, float]:
+    """The wind's (speed [m/s], direction [deg]) at ``altitude`` [m]: a level's own where it has one."""
+    if altitude in wind.altitudes:
+        k = wind.altitudes.index(altitude)
+        return wind_report(wind.east[k], wind.north[k])
+    return wind.report(altitude)
