@@ -61,6 +61,13 @@ def test_every_group_of_fbak31_is_decoded_as_the_reference_decodes_it(alaska, de
     assert compared == 36 * 9
 
 
+def test_the_api_json_product_reads_as_its_text(alaska):
+    again = read_winds_aloft(DATA / "FBAK31-2019-09-06-decoded.json")
+    assert again.forecasts == alaska.forecasts and again.header == alaska.header
+    with pytest.raises(ParameterError, match=r"^x.json is JSON without a 'productText'"):
+        parse_winds_aloft('{"a": 1}', source="x.json")
+
+
 def test_the_header_matches_the_reference(alaska, decoded):
     header = decoded["header"]
     assert (alaska.header.wmo_id, alaska.header.office) == (

@@ -100,7 +100,7 @@ def parse_wind(text: str | float, units: str = "si", field: str = "--wind") -> W
             f"degrees; {_FORM}"
         )
     direction = float(match.group(1))
-    if direction > 360.0:
+    if not 0.0 <= direction <= 360.0:
         raise ParameterError(
             f"{field} = {shown(text)}: the direction {shown_float(direction)} deg is outside the valid "
             f"range [0, 360] deg true; {_FORM}"

@@ -37,6 +37,7 @@ read with its groups right-aligned to the highest levels: only low levels are le
 from __future__ import annotations
 
 import difflib
+import json
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -242,7 +243,8 @@ def parse_winds_aloft(text: str, source: str = "winds aloft bulletin") -> WindsA
         The product text: header lines (the WMO heading ``FBUS31 KWNO 310158``, the product id
         ``FD1US1``, ``DATA BASED ON``, ``VALID ... FOR USE ...``, ``TEMPS NEG ABV 24000``), then
         one or more ``FT`` lines, each followed by the station rows it heads. Only the ``FT``
-        line is required.
+        line is required. An api.weather.gov product in JSON (an object with ``productText``, or
+        a list of them: the first is read) is read for its text.
     source : str
         What the text is, for messages (a file name).
 
@@ -256,6 +258,7 @@ def parse_winds_aloft(text: str, source: str = "winds aloft bulletin") -> WindsA
         One line: text with no ``FT`` line (not a bulletin), a line that is neither, a group
         that does not decode (its line, station and level named), a station given twice.
     """
+    text = _product_text(text, source)
     header: dict[str, object] = {}
     columns: list[tuple[int, int]] | None = None
     all_levels: set[int] = set()
@@ -277,19 +280,9 @@ def parse_winds_aloft(text: str, source: str = "winds aloft bulletin") -> WindsA
                 f"{where}: {shown(line.strip())} is neither a station's row nor a header line"
             )
         else:
-            groups = row_groups(line, columns, where)
-            ids = station.group(1)
             limit = header.get("negative_above")
             negative_above = limit if isinstance(limit, int) else NEGATIVE_ABOVE_FT
-            for level, group in groups:
-                if level in {lv.altitude_ft for lv in rows.get(ids, [])} | set(missing.get(ids, [])):
-                    raise ParameterError(f"{where}: station {ids} is given twice at {level} ft")
-                if group is None:
-                    missing.setdefault(ids, []).append(level)
-                else:
-                    decoded = decode_group(group, level, negative_above, f"{where}: station {ids}")
-                    rows.setdefault(ids, []).append(decoded)
-            rows.setdefault(ids, [])
+            _add_row(rows, missing, station.group(1), row_groups(line, columns, where), negative_above, where)
     if columns is None:
         raise ParameterError(
             f"{source} is not a winds aloft bulletin (an NWS FB/FD product): it has no 'FT' line of "
@@ -306,3 +299,38 @@ def parse_winds_aloft(text: str, source: str = "winds aloft bulletin") -> WindsA
         for ids, levels in rows.items()
     }
     return WindsAloftBulletin(info, tuple(sorted(all_levels)), forecasts)
+
+
+def _add_row(
+    rows: dict[str, list[WindsAloftLevel]],
+    missing: dict[str, list[int]],
+    station: str,
+    groups: list[tuple[int, str | None]],
+    negative_above: int,
+    where: str,
+) -> None:
+    """Decode a station's groups into ``rows`` (and its blank levels into ``missing``)."""
+    levels = rows.setdefault(station, [])
+    blank = missing.setdefault(station, [])
+    for level, group in groups:
+        if level in blank or any(lv.altitude_ft == level for lv in levels):
+            raise ParameterError(f"{where}: station {station} is given twice at {level} ft")
+        if group is None:
+            blank.append(level)
+        else:
+            levels.append(decode_group(group, level, negative_above, f"{where}: station {station}"))
+
+
+def _product_text(text: str, source: str) -> str:
+    """The bulletin in ``text``: itself, or the ``productText`` of an api.weather.gov JSON product."""
+    if not text.lstrip().startswith(("{", "[")):
+        return text
+    try:
+        product = json.loads(text)
+    except ValueError:
+        return text  # not JSON after all: the FT-line check says what it is
+    if isinstance(product, list) and product:
+        product = product[0]
+    if isinstance(product, dict) and isinstance(product.get("productText"), str):
+        return str(product["productText"])
+    raise ParameterError(f"{source} is JSON without a 'productText': not a winds aloft product")
