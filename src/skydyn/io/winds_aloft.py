@@ -61,6 +61,7 @@ __all__ = [
     "read_winds_aloft",
 ]
 
+#: 0 °C in kelvin (the SI definition of the Celsius scale; exact).
 _CELSIUS = 273.15
 
 _FT_LINE = re.compile(r"^\s*FT((?:\s+\d{4,5})+)\s*$")
