@@ -50,9 +50,17 @@ def _exact(t, h0=10000.0):
     return h0 - V_T**2 / G * math.log(math.cosh(G * t / V_T)), V_T * math.tanh(G * t / V_T)
 
 
+def _state(h, v):
+    """A state vector at altitude h [m] falling at v [m/s], with no horizontal motion."""
+    y = np.zeros(L.N_STATE)
+    y[L.ALTITUDE], y[L.DOWNWARD_SPEED] = h, v
+    return y
+
+
 def _step(jump, t, y, dt):
-    out = np.empty(L.N_STATE)
-    jump.core.rk4_step(t, np.asarray(y, dtype=float), dt, out, np.zeros((6, L.N_STATE)), jump.m)
+    out = np.asarray(y, dtype=float).copy() if len(y) == L.N_STATE else _state(*y)
+    start = out.copy()
+    jump.core.rk4_step(t, start, dt, out, np.zeros((6, L.N_STATE)), jump.m)
     return out
 
 
@@ -71,7 +79,7 @@ def test_one_rk4_step_has_a_fifth_order_local_error():
     start = _exact(2.0)
     errors = []
     for dt in (0.4, 0.2, 0.1, 0.05):
-        h, v = _step(jump, 2.0, start, dt)
+        h, v = _step(jump, 2.0, start, dt)[:2]
         exact = _exact(2.0 + dt)
         errors.append(abs(h - exact[0]) + abs(v - exact[1]))
     orders = [math.log2(a / b) for a, b in itertools.pairwise(errors)]
@@ -84,7 +92,7 @@ def test_event_location_is_scipys_brentq_to_the_bit(h0, v0, step, fraction):
     # A level crossed within one step: the core's Brent on the step length against scipy's.
     jump = open_jump(Scenario(canopies=(), exit_altitude=5000.0, atmosphere="us1976"))
     _segment(jump)
-    y = np.array([h0, v0])
+    y = _state(h0, v0)
     end = _step(jump, 0.0, y, step)
     level = h0 + fraction * (end[L.ALTITUDE] - h0)
     scratch, hit = np.zeros((6, L.N_STATE)), np.empty(L.N_STATE)
@@ -102,7 +110,7 @@ def test_event_location_is_scipys_brentq_to_the_bit(h0, v0, step, fraction):
 def test_a_bracket_without_a_sign_change_is_reported():
     jump = open_jump(FREE_FALL)
     _segment(jump)
-    y = np.array([5000.0, 10.0])
+    y = _state(5000.0, 10.0)
     scratch, hit = np.zeros((6, L.N_STATE)), np.empty(L.N_STATE)
     delta, outcome = jump.core.locate(L.EV_LAYER, 0, 100.0, 0.0, y, 0.1, 1.0, 2.0, hit, scratch, jump.m)
     assert math.isnan(delta) and outcome == L.ROOT_SIGN

@@ -32,6 +32,11 @@ def test_csv_has_units_and_full_precision(result, tmp_path):
         "dynamic_pressure [Pa]",
         "drag_area [m^2]",
         "inflation [1]",
+        "east [m]",
+        "north [m]",
+        "east_speed [m/s]",
+        "north_speed [m/s]",
+        "airspeed [m/s]",
         "phase",
     ]
     assert len(rows) == len(result.time) + 1

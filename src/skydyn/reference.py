@@ -47,31 +47,42 @@ class _Jump:
         jump = open_jump(scenario, t_max, record=True)
         self.core, self.m, self.work, self.book = jump.core, jump.m, jump.work, jump.book
         self.breakpoints, self.pieces = jump.breakpoints, jump.pieces
+        self.winds, self.jf, self.ji = jump.winds, jump.jf, jump.ji
         self.hits = np.zeros((2 * len(scenario.canopies) + 2, L.N_H))
         self.deploys = np.zeros((max(len(scenario.canopies), 1), L.N_D))
         self.scratch = np.zeros((6, L.N_STATE))
+        # The integrated components: the vertical two, or the whole state with horizontal motion.
+        self.n = int(self.m[1][L.QI_STATE])
+        self.exit_state = jump.y.copy()
+
+    def full(self, y: NDArray[np.float64]) -> NDArray[np.float64]:
+        """The core's whole state vector for integrated components ``y``."""
+        state = self.exit_state.copy()
+        state[: self.n] = y
+        return state
 
     def derivative(self, t: float, y: NDArray[np.float64]) -> NDArray[np.float64]:
-        dydt = np.empty((1, L.N_STATE))
-        self.core.derivative_at(t, np.ascontiguousarray(y, dtype=float), dydt, 0, self.m)
-        return dydt[0]
+        dydt = np.zeros((1, L.N_STATE))
+        self.core.derivative_at(t, self.full(y), dydt, 0, self.m)
+        return dydt[0, : self.n]
 
     def mach(self, y: NDArray[np.float64]) -> float:
-        return float(self.core.mach_number(np.ascontiguousarray(y, dtype=float), self.m))
+        return float(self.core.mach_number(self.full(y), self.m))
 
     def plan(self, t: float, y: NDArray[np.float64], t_max: float) -> tuple[float, list[Any]]:
         """Deploy what is due, fix the piece and the events; (end time, scipy event functions)."""
         core, m, book, work = self.core, self.m, self.book, self.work
-        core.deploy_due(t, y, work[11], book, work[3], work[5], m, self.hits, self.deploys)
+        core.deploy_due(t, self.full(y), work[11], book, work[3], work[5], m, self.hits, self.deploys)
         next_layer = core.fix_piece(y[L.ALTITUDE], m[0][L.Q_GROUND], self.breakpoints, -1, self.pieces, m)
+        next_level = core.fix_flight(self.full(y), self.jf, self.ji, self.winds, m)
         mach_now = self.mach(y) if m[1][L.QI_MACH] != 0 else 0.0
-        core.plan_events(next_layer, mach_now, book, work[3], work[6], m)
+        core.plan_events(next_layer, next_level, mach_now, book, work[3], work[6], m)
         kinds, canopies, directions, terminals, levels = work[6]
         functions = []
         for e in range(int(book[L.B_EVENTS])):
 
             def event(t: float, y: NDArray[np.float64], e: int = e) -> float:
-                state = np.ascontiguousarray(y, dtype=float)
+                state = self.full(y)
                 return float(core.event_value(kinds[e], canopies[e], levels[e], t, state, self.scratch, m))
 
             event.terminal = bool(terminals[e])  # type: ignore[attr-defined]
@@ -85,7 +96,7 @@ class _Jump:
 def simulate_dop853(scenario: Scenario, *, dt: float, t_max: float, rtol: float, atol: float) -> JumpResult:
     """Simulate ``scenario`` with DOP853 (settings already checked); see :func:`skydyn.simulate`."""
     jump = _Jump(scenario, t_max)
-    t, y = 0.0, np.array([scenario.exit_altitude, scenario.exit_speed], dtype=float)
+    t, y = 0.0, jump.exit_state[: jump.n].copy()
     columns: dict[str, list[Any]] = {
         n: []
         for n in (
@@ -98,6 +109,10 @@ def simulate_dop853(scenario: Scenario, *, dt: float, t_max: float, rtol: float,
             "drag_area",
             "inflation",
             "phase",
+            "east",
+            "north",
+            "east_speed",
+            "north_speed",
         )
     }
     hits: list[EventHit] = []
@@ -181,20 +196,23 @@ def _record(jump: _Jump, columns: dict[str, list[Any]], ts: list[float], ys: lis
     core, m = jump.core, jump.m
     q, qi = m[0], m[1]
     total = q[L.Q_CANOPY_TOTAL]
-    for when, state in zip(ts, ys, strict=True):
-        state = np.ascontiguousarray(state, dtype=float)
-        mach = jump.mach(state)
+    for when, integrated in zip(ts, ys, strict=True):
+        state = jump.full(np.asarray(integrated, dtype=float))
+        mach = float(core.mach_number(state, m))
         area = float(core.canopy_area_at(when, qi, m[5], m[6], m[7], m[8]))
         jumper = float(core.jumper_drag_area(q, m[3], mach))
         columns["time"].append(when)
         columns["altitude"].append(float(state[L.ALTITUDE]))
         columns["speed"].append(float(state[L.DOWNWARD_SPEED]))
-        columns["acceleration"].append(float(jump.derivative(when, state)[L.DOWNWARD_SPEED]))
+        columns["acceleration"].append(float(jump.derivative(when, state[: jump.n])[L.DOWNWARD_SPEED]))
         columns["density"].append(float(core.density_at(q, qi, m[2], state[L.ALTITUDE])))
         columns["mach"].append(mach)
         columns["drag_area"].append(jumper + area if qi[L.QI_OPEN] > 0 else jumper)
         columns["inflation"].append(area / total if total else 0.0)
         columns["phase"].append(phase)
+        for name, i in (("east", L.EAST), ("north", L.NORTH), ("east_speed", L.EAST_SPEED)):
+            columns[name].append(float(state[i]))
+        columns["north_speed"].append(float(state[L.NORTH_SPEED]))
 
 
 def _segment_maxima(
@@ -227,6 +245,34 @@ def _segment_maxima(
     return peak, best_mach
 
 
+def _positions(jump: _Jump, columns: dict[str, list[Any]], first: Any, landed: bool) -> dict[str, Any]:
+    """The summary's horizontal numbers from the solution, as the core computes them."""
+    east, north = columns["east"][-1], columns["north"][-1]
+    exit_east, exit_north = jump.scenario.exit_position
+    opening = None if first is None else (first.east, first.north)
+    wind_east, wind_north = jump.scenario.wind.at(columns["altitude"][-1])
+    airspeed = math.sqrt(
+        (columns["east_speed"][-1] - wind_east) ** 2
+        + (columns["north_speed"][-1] - wind_north) ** 2
+        + columns["speed"][-1] ** 2
+    )
+    return {
+        "final_east": east,
+        "final_north": north,
+        "opening_east": opening[0] if opening else None,
+        "opening_north": opening[1] if opening else None,
+        "landing_east": east if landed else None,
+        "landing_north": north if landed else None,
+        "freefall_drift": math.hypot(*(np.subtract(opening or (east, north), (exit_east, exit_north)))),
+        "canopy_drift": math.hypot(east - opening[0], north - opening[1]) if opening else None,
+        "landing_ground_speed": math.hypot(columns["east_speed"][-1], columns["north_speed"][-1])
+        if landed
+        else None,
+        "landing_vertical_speed": columns["speed"][-1] if landed else None,
+        "landing_airspeed": airspeed if landed else None,
+    }
+
+
 def _result(
     jump: _Jump,
     columns: dict[str, list[Any]],
@@ -242,7 +288,7 @@ def _result(
         for d in jump.deploys[: int(jump.book[L.B_DEPLOYS])]
     ]
     hits += [
-        EventHit("deploy", float(h[L.H_TIME]), tuple(h[L.H_STATE :].tolist()))
+        EventHit("deploy", float(h[L.H_TIME]), tuple(h[L.H_STATE : L.H_STATE + jump.n].tolist()))
         for h in jump.hits[: int(jump.book[L.B_HITS])]
     ]
     hits.sort(key=lambda e: e.time)
@@ -286,6 +332,7 @@ def _result(
         mach1_altitude=mach1[0].state[0] if mach1 else None,
         supersonic_time=supersonic,
         ground_altitude=scenario.ground_altitude,
+        **_positions(jump, columns, first, landed),
     )
     if not all(math.isfinite(v) for v in (max_speed, final_speed, final_altitude)):
         raise IntegrationError("the DOP853 solution became non-finite")

@@ -36,6 +36,11 @@ SERIES_UNITS = {
     "dynamic_pressure": "Pa",
     "drag_area": "m^2",
     "inflation": "1",
+    "east": "m",
+    "north": "m",
+    "east_speed": "m/s",
+    "north_speed": "m/s",
+    "airspeed": "m/s",
     "phase": "",
 }
 
@@ -50,12 +55,18 @@ _COLUMN_DIMENSIONS = {
     "speed": "speed",
     "density": "density",
     "drag_area": "area",
+    "east": "length",
+    "north": "length",
+    "east_speed": "speed",
+    "north_speed": "speed",
+    "airspeed": "speed",
 }
 
 
 @dataclass(frozen=True)
 class EventHit:
-    """A located event: its name, time [s] and state (altitude [m], downward speed [m/s])."""
+    """A located event: its name, time [s] and state (altitude [m], downward speed [m/s], then for a
+    jump with horizontal motion east, north [m] and the ground velocity east, north [m/s])."""
 
     name: str
     time: float
@@ -82,6 +93,9 @@ drag_area, inflation : ndarray, shape (n,)
         total (the inflated fraction f for one canopy).
     phase : ndarray of str, shape (n,)
         ``freefall``, ``line_stretch`` or ``canopy`` at each point.
+    east, north, east_speed, north_speed, airspeed : ndarray, shape (n,)
+        Horizontal position [m] and ground velocity [m/s] (constant without horizontal
+        motion), and the speed through the air [m/s].
     events : list of EventHit
         Located events in time order (``deploy``, ``max_speed``, ``ground``).
     deployments : list of Deployment
@@ -102,6 +116,10 @@ drag_area, inflation : ndarray, shape (n,)
     drag_area: NDArray[np.float64]
     inflation: NDArray[np.float64]
     phase: NDArray[np.str_]
+    east: NDArray[np.float64]
+    north: NDArray[np.float64]
+    east_speed: NDArray[np.float64]
+    north_speed: NDArray[np.float64]
     events: list[EventHit]
     deployments: list[Deployment]
     summary: Summary
@@ -148,9 +166,34 @@ drag_area, inflation : ndarray, shape (n,)
         return self.altitude - self.scenario.ground_altitude
 
     @property
+    def wind(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """(east, north) [m/s]: the wind at each output point."""
+        wind = self.scenario.wind
+        levels = np.asarray(wind.altitudes)
+        return (
+            np.interp(self.altitude, levels, np.asarray(wind.east)),
+            np.interp(self.altitude, levels, np.asarray(wind.north)),
+        )
+
+    @property
+    def airspeed(self) -> NDArray[np.float64]:
+        """Speed through the air [m/s] (|speed| without horizontal motion)."""
+        if not self.scenario.horizontal:
+            return np.abs(self.speed)
+        wind_east, wind_north = self.wind
+        return np.sqrt(
+            (self.east_speed - wind_east) ** 2 + (self.north_speed - wind_north) ** 2 + self.speed**2
+        )
+
+    @property
+    def ground_speed(self) -> NDArray[np.float64]:
+        """Horizontal speed over the ground [m/s]."""
+        return np.hypot(self.east_speed, self.north_speed)
+
+    @property
     def dynamic_pressure(self) -> NDArray[np.float64]:
-        """Dynamic pressure rho v^2 / 2 [Pa]."""
-        return 0.5 * self.density * self.speed**2
+        """Dynamic pressure rho V^2 / 2 [Pa], V the airspeed."""
+        return 0.5 * self.density * self.airspeed**2
 
     def series(self) -> dict[str, NDArray[Any]]:
         """The time series as a dict of equal-length arrays, keyed as :data:`SERIES_UNITS`."""
@@ -213,6 +256,7 @@ drag_area, inflation : ndarray, shape (n,)
             ],
             "events": [
                 {"name": e.name, "time": e.time, "altitude": e.state[0], "speed": e.state[1]}
+                | ({"east": e.state[2], "north": e.state[3]} if len(e.state) > 2 else {})
                 for e in self.events
             ],
             "units": SERIES_UNITS,
@@ -238,8 +282,13 @@ def result_from_core(
     """A JumpResult from what the core recorded in series mode (:mod:`skydyn.core.layout`)."""
     from .scenario import Deployment
 
+    n_state = L.N_STATE if scenario.horizontal else L.VERTICAL_STATE
     events = [
-        EventHit(L.EVENT_NAMES[int(hit[L.H_KIND])], float(hit[L.H_TIME]), tuple(hit[L.H_STATE :].tolist()))
+        EventHit(
+            L.EVENT_NAMES[int(hit[L.H_KIND])],
+            float(hit[L.H_TIME]),
+            tuple(hit[L.H_STATE : L.H_STATE + n_state].tolist()),
+        )
         for hit in hits
     ]
     events.sort(key=lambda e: e.time)
@@ -250,6 +299,8 @@ def result_from_core(
             float(d[L.D_ALTITUDE]),
             float(d[L.D_SPEED]),
             float(d[L.D_LINE_STRETCH]),
+            float(d[L.D_EAST]),
+            float(d[L.D_NORTH]),
         )
         for d in deploys
     ]
@@ -266,6 +317,10 @@ def result_from_core(
         drag_area=series[:, L.S_DRAG_AREA].copy(),
         inflation=series[:, L.S_INFLATION].copy(),
         phase=np.asarray(L.PHASE_NAMES)[series[:, L.S_PHASE].astype(np.int64)],
+        east=series[:, L.S_EAST].copy(),
+        north=series[:, L.S_NORTH].copy(),
+        east_speed=series[:, L.S_EAST_SPEED].copy(),
+        north_speed=series[:, L.S_NORTH_SPEED].copy(),
         events=events,
         deployments=deployments,
         summary=summary_from_row(row, code),

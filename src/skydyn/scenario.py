@@ -12,7 +12,9 @@ from dataclasses import dataclass, field
 from .checks import ParameterError, check_range
 from .models.atmosphere import Atmosphere, get_atmosphere
 from .models.bodies import Canopy, Jumper
+from .models.flight import Aircraft, Steering
 from .models.gravity import GravityModel, get_gravity
+from .models.wind import CALM, WindProfile
 
 __all__ = ["Deployment", "Scenario"]
 
@@ -42,6 +44,22 @@ class Scenario:
         Geometric altitude of the ground above mean sea level [m]. Default 0.
     exit_speed : float
         Downward speed at exit [m/s], in [0, 2000]. Default 0 (start at rest).
+    wind : WindProfile
+        The wind against altitude (:mod:`skydyn.models.wind`). Default calm.
+    aircraft : Aircraft
+        The aircraft's airspeed and jump-run heading at exit (:mod:`skydyn.models.flight`);
+        the jumper leaves with its velocity over the ground. Default at rest in the air.
+    steering : Steering
+        How a canopy with lift is flown (and a lifting jumper's freefall heading).
+    exit_position : (float, float)
+        Where the jump starts, (east, north) [m] in the frame of the results. Default (0, 0):
+        positions are then from the point on the ground below exit.
+    target : (float, float), optional
+        The landing target (east, north) [m], which a canopy steering to a target flies to;
+        default the point below exit.
+
+    Positions are metres east and north in a local frame over a flat Earth. A jump with no
+    wind, no aircraft speed and no lift moves only vertically: the paper's model exactly.
     """
 
     jumper: Jumper = field(default_factory=Jumper)
@@ -51,6 +69,11 @@ class Scenario:
     gravity: float | GravityModel | str = 9.81
     ground_altitude: float = 0.0
     exit_speed: float = 0.0
+    wind: WindProfile = CALM
+    aircraft: Aircraft = field(default_factory=Aircraft)
+    steering: Steering = field(default_factory=Steering)
+    exit_position: tuple[float, float] = (0.0, 0.0)
+    target: tuple[float, float] | None = None
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "atmosphere", get_atmosphere(self.atmosphere))
@@ -65,6 +88,7 @@ class Scenario:
         if not isinstance(self.gravity, GravityModel):
             check_range("gravity", self.gravity, 0.0, 100.0, "m/s^2", low_open=True)
         check_range("exit_speed", self.exit_speed, 0.0, 2000.0, "m/s")
+        self._check_horizontal()
         names = [c.name for c in self.canopies]
         for canopy in self.canopies:
             if not isinstance(canopy, Canopy):
@@ -85,6 +109,37 @@ class Scenario:
                 )
         if len(set(names)) != len(names):
             raise ParameterError(f"canopy names must differ, got {names}")
+
+    def _check_horizontal(self) -> None:
+        for name, kind in (("wind", WindProfile), ("aircraft", Aircraft), ("steering", Steering)):
+            if not isinstance(getattr(self, name), kind):
+                raise ParameterError(
+                    f"{name} must be a {kind.__name__}, not {type(getattr(self, name)).__name__}"
+                )
+        for name in ("exit_position", "target"):
+            point = getattr(self, name)
+            if point is None:
+                continue
+            if len(point) != 2:
+                raise ParameterError(f"{name} = {point!r} must be (east, north) in m")
+            east = check_range(f"{name} east", point[0], -1e6, 1e6, "m")
+            north = check_range(f"{name} north", point[1], -1e6, 1e6, "m")
+            object.__setattr__(self, name, (east, north))
+
+    @property
+    def flies(self) -> bool:
+        """Whether anything of the jump has lift or carries the pilot's drag (it is steered)."""
+        return self.jumper.lift_coefficient > 0.0 or any(c.flies for c in self.canopies)
+
+    @property
+    def horizontal(self) -> bool:
+        """Whether the jump moves horizontally: wind, the aircraft's speed, or lift."""
+        return not self.wind.is_calm or self.aircraft.airspeed > 0.0 or self.flies
+
+    @property
+    def landing_target(self) -> tuple[float, float]:
+        """The target a steered canopy flies to: ``target``, or the point below exit."""
+        return self.target if self.target is not None else self.exit_position
 
     @property
     def air(self) -> Atmosphere:
@@ -115,3 +170,7 @@ class Deployment:
     """Speed at deployment [m/s]."""
     line_stretch_time: float
     """Time of line stretch [s after exit]."""
+    east: float = 0.0
+    """Position east at deployment [m]."""
+    north: float = 0.0
+    """Position north at deployment [m]."""

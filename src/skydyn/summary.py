@@ -53,6 +53,17 @@ SUMMARY_FIELDS: dict[str, SummaryField] = {
     "mach1_altitude": SummaryField("m", "length", True, "altitude of Mach 1"),
     "supersonic_time": SummaryField("s", "time", False, "supersonic time"),
     "ground_altitude": SummaryField("m", "length", False, "ground elevation"),
+    "final_east": SummaryField("m", "length", False, "final position east"),
+    "final_north": SummaryField("m", "length", False, "final position north"),
+    "opening_east": SummaryField("m", "length", True, "opening point east"),
+    "opening_north": SummaryField("m", "length", True, "opening point north"),
+    "landing_east": SummaryField("m", "length", True, "landing point east"),
+    "landing_north": SummaryField("m", "length", True, "landing point north"),
+    "freefall_drift": SummaryField("m", "length", False, "freefall drift"),
+    "canopy_drift": SummaryField("m", "length", True, "canopy drift"),
+    "landing_ground_speed": SummaryField("m/s", "speed", True, "landing ground speed"),
+    "landing_vertical_speed": SummaryField("m/s", "speed", True, "landing vertical speed"),
+    "landing_airspeed": SummaryField("m/s", "speed", True, "landing airspeed"),
 }
 
 #: The row of a batch's summary table: every summary number (NaN where the summary has None),
@@ -115,6 +126,29 @@ class Summary:
     """Total time faster than sound [s]."""
     ground_altitude: float
     """Elevation of the ground above mean sea level [m]; every altitude here is above sea level."""
+    final_east: float
+    """Position east where the run ended [m] (from the point below exit, or in the target's frame
+    when the scenario gives positions)."""
+    final_north: float
+    """Position north where the run ended [m]."""
+    opening_east: float | None
+    """Position east of the main's deployment (the first without a main) [m]."""
+    opening_north: float | None
+    """Position north of the main's deployment [m]."""
+    landing_east: float | None
+    """Position east of the landing [m]; None if the run hit the time limit."""
+    landing_north: float | None
+    """Position north of the landing [m]."""
+    freefall_drift: float
+    """Horizontal distance from exit to deployment (to the end of the run without one) [m]."""
+    canopy_drift: float | None
+    """Horizontal distance from deployment to the end of the run [m]."""
+    landing_ground_speed: float | None
+    """Horizontal speed over the ground at landing [m/s]."""
+    landing_vertical_speed: float | None
+    """Downward speed at landing [m/s] (the impact speed)."""
+    landing_airspeed: float | None
+    """Speed through the air at landing [m/s]."""
 
     def to_dict(self) -> dict[str, Any]:
         """The summary as a plain dict (JSON-ready)."""

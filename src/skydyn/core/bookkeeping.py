@@ -14,6 +14,7 @@ from ..constants import STANDARD_GRAVITY
 from . import layout as L
 from .air import density_at
 from .drag import canopy_area, jumper_drag_area
+from .flight import airspeed
 from .jit import jit
 from .rhs import mach_number
 
@@ -57,6 +58,10 @@ def record_point(series, book, t, y, acceleration, phase, m):
     total = q[L.Q_CANOPY_TOTAL]
     series[n, L.S_INFLATION] = area / total if total != 0.0 else 0.0
     series[n, L.S_PHASE] = phase
+    series[n, L.S_EAST] = y[L.EAST]
+    series[n, L.S_NORTH] = y[L.NORTH]
+    series[n, L.S_EAST_SPEED] = y[L.EAST_SPEED]
+    series[n, L.S_NORTH_SPEED] = y[L.NORTH_SPEED]
 
 
 @jit()
@@ -117,4 +122,32 @@ def write_summary(acc, book, ys, out, m):
     out[L.O_MACH1_ALTITUDE] = acc[L.A_MACH1_H]
     out[L.O_SUPERSONIC_TIME] = acc[L.A_SUPERSONIC_TOTAL]
     out[L.O_GROUND_ALTITUDE] = m[0][L.Q_GROUND]
+    write_positions(code, deployed, acc, y, out, m)
     return code
+
+
+@jit()
+def write_positions(code, deployed, acc, y, out, m):
+    """The summary's horizontal numbers: where the jump opened and ended, its drifts, its landing."""
+    east, north = y[L.EAST], y[L.NORTH]
+    open_e, open_n = acc[L.A_DEPLOY_E], acc[L.A_DEPLOY_N]
+    if math.isnan(open_e):
+        open_e, open_n = acc[L.A_FIRST_E], acc[L.A_FIRST_N]
+    out[L.O_FINAL_EAST] = east
+    out[L.O_FINAL_NORTH] = north
+    if deployed:
+        out[L.O_OPENING_EAST] = open_e
+        out[L.O_OPENING_NORTH] = open_n
+        out[L.O_FREEFALL_DRIFT] = math.hypot(open_e - acc[L.A_EXIT_E], open_n - acc[L.A_EXIT_N])
+        out[L.O_CANOPY_DRIFT] = math.hypot(east - open_e, north - open_n)
+    else:
+        out[L.O_FREEFALL_DRIFT] = math.hypot(east - acc[L.A_EXIT_E], north - acc[L.A_EXIT_N])
+    if code == L.STATUS_LANDED:
+        out[L.O_LANDING_EAST] = east
+        out[L.O_LANDING_NORTH] = north
+        out[L.O_LANDING_GROUND_SPEED] = math.hypot(y[L.EAST_SPEED], y[L.NORTH_SPEED])
+        out[L.O_LANDING_VERTICAL_SPEED] = y[L.DOWNWARD_SPEED]
+        if m[1][L.QI_STATE] != L.VERTICAL_STATE:
+            out[L.O_LANDING_AIRSPEED] = airspeed(y, m[0])
+        else:
+            out[L.O_LANDING_AIRSPEED] = abs(y[L.DOWNWARD_SPEED])

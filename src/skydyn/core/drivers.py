@@ -27,6 +27,7 @@ def _jump(
     mach,
     pieces,
     cells,
+    winds,
     work,
     out,
     series,
@@ -42,6 +43,8 @@ def _jump(
     jump_breakpoints = breakpoints[start : start + air_i[air, L.AI_BP_COUNT]]
     start = ji[L.JI_MACH_START]
     mach_table = mach[start : start + ji[L.JI_MACH_COUNT]]
+    start = ji[L.JI_WIND_START]
+    jump_winds = winds[start : start + ji[L.JI_WIND_COUNT]]
     return run_jump(
         jump_f[j],
         ji,
@@ -54,6 +57,7 @@ def _jump(
         mach_table,
         pieces,
         cells,
+        jump_winds,
         work,
         out,
         series,
@@ -64,7 +68,20 @@ def _jump(
 
 @jit(allocates=True)
 def simulate_jumps(
-    jump_f, jump_i, canopy_f, canopy_i, air_f, air_i, rows, breakpoints, mach, pieces, cells, out, status
+    jump_f,
+    jump_i,
+    canopy_f,
+    canopy_i,
+    air_f,
+    air_i,
+    rows,
+    breakpoints,
+    mach,
+    pieces,
+    cells,
+    winds,
+    out,
+    status,
 ):
     """Simulate every jump of a batch, one after the other, without holding the GIL.
 
@@ -88,6 +105,7 @@ def simulate_jumps(
             mach,
             pieces,
             cells,
+            winds,
             work,
             out[j],
             series,
@@ -109,6 +127,7 @@ def simulate_series(
     mach,
     pieces,
     cells,
+    winds,
     out,
     series,
     hits,
@@ -134,6 +153,7 @@ def simulate_series(
         mach,
         pieces,
         cells,
+        winds,
         work,
         out,
         series,

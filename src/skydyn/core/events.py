@@ -32,7 +32,7 @@ def event_value(kind, c, level, t, y, scratch, m):
         return scratch[0, L.DOWNWARD_SPEED]
     if kind == L.EV_DEPLOY:
         return trigger_value(m[5], m[6], c, t, y)
-    if kind == L.EV_LAYER:
+    if kind == L.EV_LAYER or kind == L.EV_LEVEL:
         return y[L.ALTITUDE] - level
     mach = mach_number(y, m)
     return mach - 1.0 if kind == L.EV_MACH1 else mach - level

@@ -18,6 +18,7 @@ import numpy as np
 
 from . import layout as L
 from .bookkeeping import fail, write_summary
+from .flightplan import fix_flight
 from .jit import jit
 from .layout import N_Y, Y_NOW
 from .maxima import N_TRACKER
@@ -29,7 +30,7 @@ from .segment import finish_segment, integrate_segment, segment_phase, start_seg
 @jit(allocates=True)
 def new_workspace(width, n_mach):
     """Scratch arrays for jumps with up to ``width`` canopies and ``n_mach`` Mach-table rows."""
-    n_events = 4 + width + n_mach
+    n_events = 5 + width + n_mach
     return (
         np.zeros(L.N_Q),
         np.zeros(L.N_QI, np.int64),
@@ -74,6 +75,11 @@ def start_jump(jf, ji, air_f, air_i, work):
     q[L.Q_OFFSET] = jf[L.JF_TEMPERATURE_OFFSET]
     q[L.Q_CANOPY_TOTAL] = jf[L.JF_CANOPY_TOTAL]
     q[L.Q_STEP_BUDGET] = jf[L.JF_STEP_BUDGET]
+    q[L.Q_HORIZONTAL_RATIO] = jf[L.JF_HORIZONTAL_DRAG_RATIO]
+    q[L.Q_JUMPER_LIFT_AREA] = jf[L.JF_JUMPER_LIFT_AREA]
+    q[L.Q_TARGET_EAST] = jf[L.JF_TARGET_EAST]
+    q[L.Q_TARGET_NORTH] = jf[L.JF_TARGET_NORTH]
+    q[L.Q_BANK] = jf[L.JF_BANK]
     q[L.Q_AIR_MIN] = air_f[L.AF_MIN]
     q[L.Q_AIR_MAX] = air_f[L.AF_MAX]
     q[L.Q_GAS] = air_f[L.AF_GAS_CONSTANT]
@@ -86,6 +92,7 @@ def start_jump(jf, ji, air_f, air_i, work):
     qi[L.QI_GRAVITY] = ji[L.JI_GRAVITY]
     qi[L.QI_AIR] = air_i[L.AI_KIND]
     qi[L.QI_MACH] = 1 if ji[L.JI_MACH_COUNT] > 0 else 0
+    qi[L.QI_STATE] = L.N_STATE if ji[L.JI_HORIZONTAL] != 0 else L.VERTICAL_STATE
     book[L.B_CODE] = -1
     book[L.B_DEPLOY_NEXT] = -1
     book[L.B_ENDED_BY] = -1
@@ -104,8 +111,16 @@ def start_jump(jf, ji, air_f, air_i, work):
         stretch[c] = 0.0
     ys = work[13]
     ys[:, :] = 0.0
+    # Without horizontal motion only the vertical components are integrated: every row of the
+    # workspace holds the exit position, which stays the jump's position throughout.
+    ys[:, L.EAST] = jf[L.JF_EXIT_EAST]
+    ys[:, L.NORTH] = jf[L.JF_EXIT_NORTH]
     ys[Y_NOW, L.ALTITUDE] = jf[L.JF_EXIT_ALTITUDE]
     ys[Y_NOW, L.DOWNWARD_SPEED] = jf[L.JF_EXIT_SPEED]
+    ys[Y_NOW, L.EAST_SPEED] = jf[L.JF_EXIT_EAST_SPEED]
+    ys[Y_NOW, L.NORTH_SPEED] = jf[L.JF_EXIT_NORTH_SPEED]
+    acc[L.A_EXIT_E] = jf[L.JF_EXIT_EAST]
+    acc[L.A_EXIT_N] = jf[L.JF_EXIT_NORTH]
 
 
 @jit()
@@ -121,6 +136,7 @@ def run_jump(
     mach_table,
     pieces,
     cells,
+    winds,
     work,
     out,
     series,
@@ -128,6 +144,8 @@ def run_jump(
     deploys,
 ):
     """Simulate one jump and write its summary into ``out`` (``OUTPUT_FIELDS``); its status.
+
+    ``winds`` is the jump's wind table (``W_*`` columns, lowest level first; no rows: calm).
 
     ``series``, ``hits`` and ``deploys`` receive the output points, events and deployments when
     ``ji[JI_RECORD]`` is set (rows beyond their size are counted, not written).
@@ -139,6 +157,7 @@ def run_jump(
     book[L.B_RECORD] = ji[L.JI_RECORD]
     m = (q, qi, rows, mach_table, cells, canopy_f, canopy_i, opened, stretch)
     y = ys[Y_NOW]
+    fix_flight(y, jf, ji, winds, m)  # the wind at exit, for its Mach number
     mach_start = mach_number(y, m)
     acc[L.A_MAX_MACH] = mach_start
     book[L.B_SUPERSONIC] = 1 if mach_start > 1.0 else 0
@@ -150,8 +169,9 @@ def run_jump(
         deploy_due(t, y, acc, book, pending, ready, m, hits, deploys)
         next_layer = fix_piece(y[L.ALTITUDE], q[L.Q_GROUND], breakpoints, ji[L.JI_DENSITY_TABLE], pieces, m)
         acc[L.A_T_END] = segment_end_time(t, t_max, m)
+        next_level = fix_flight(y, jf, ji, winds, m)
         mach_now = mach_number(y, m) if qi[L.QI_MACH] != 0 else 0.0
-        plan_events(next_layer, mach_now, book, pending, ev, m)
+        plan_events(next_layer, next_level, mach_now, book, pending, ev, m)
         book[L.B_ENDED_BY] = -1
         phase = segment_phase(t, m)
         area, rho, mach = start_segment(t, y, ys, ev, before, acc, book, trackers, series, phase, m)

@@ -6,9 +6,12 @@ freezes them into the compiled code, and this module imports nothing heavier
 than the standard library, so packing models never pulls numba in.
 
 The state vector
-    ``y[ALTITUDE]`` geometric altitude [m, up], ``y[DOWNWARD_SPEED]`` [m/s];
-    ``N_STATE`` components. A new component (a horizontal position, say) is a
-    new name here and a line in :func:`skydyn.core.rhs.derivative`.
+    ``y[ALTITUDE]`` geometric altitude [m, up], ``y[DOWNWARD_SPEED]`` [m/s], then the
+    horizontal position ``y[EAST]``, ``y[NORTH]`` [m] and ground velocity ``y[EAST_SPEED]``,
+    ``y[NORTH_SPEED]`` [m/s] in a local east-north-up frame over a flat Earth. A jump with no
+    horizontal motion (no wind, no aircraft speed, no lift) integrates only the first
+    ``VERTICAL_STATE`` components, with the vertical right-hand side: the paper's model, exactly.
+    A new component is a new name here and a line in the right-hand side.
 
 Per jump (row ``j``)
     ``jump_f[j, JF_*]`` floats, ``jump_i[j, JI_*]`` integers.
@@ -29,10 +32,8 @@ Interpolated density (``density="interpolated"``)
 
 from __future__ import annotations
 
-# --- the state vector ----------------------------------------------------------------------------
-ALTITUDE = 0
-DOWNWARD_SPEED = 1
-N_STATE = 2
+# --- the state vector (:mod:`.state`) -------------------------------------------------------------
+from .state import *  # noqa: F403
 
 # --- per jump, floats -----------------------------------------------------------------------------
 JF_MASS = 0
@@ -49,7 +50,22 @@ JF_DT = 10  # RK4 step [s]
 JF_T_MAX = 11  # time limit [s]
 JF_CANOPY_TOTAL = 12  # the canopies' summed full drag area [m^2] (the series' inflated fraction)
 JF_STEP_BUDGET = 13  # stop with STATUS_BUDGET after this many RK4 steps in all (0: no budget)
-N_JF = 14
+JF_EXIT_EAST = 14  # exit position [m] (from the target, or the point below exit)
+JF_EXIT_NORTH = 15
+JF_EXIT_EAST_SPEED = 16  # ground velocity at exit [m/s]: the aircraft's airspeed plus the wind
+JF_EXIT_NORTH_SPEED = 17
+JF_HORIZONTAL_DRAG_RATIO = 18  # the jumper's drag area to horizontal relative wind over vertical's
+JF_JUMPER_LIFT_AREA = 19  # the jumper's C_L S in freefall [m^2] (a wingsuit, a tracking suit)
+JF_FREEFALL_HEADING = 20  # [rad true] the heading a lifting jumper flies in freefall
+JF_HEADING = 21  # [rad true] the canopy's heading (fixed; the fallback of the other steerings)
+JF_TARGET_EAST = 22  # the landing target [m]
+JF_TARGET_NORTH = 23
+JF_DOWNWIND_HEIGHT = 24  # the landing pattern's legs start at these heights above ground [m]
+JF_BASE_HEIGHT = 25
+JF_FINAL_HEIGHT = 26
+JF_BANK = 27  # the largest bank angle a turn is flown at [rad]
+JF_HAND = 28  # +1: a left-hand pattern (left turns), -1: right-hand
+N_JF = 29
 
 # --- per jump, integers ---------------------------------------------------------------------------
 JI_AIR = 0  # row of the atmosphere pool
@@ -60,7 +76,11 @@ JI_CANOPIES = 4
 JI_MAIN = 5  # index of the canopy named "main" (whose deployment the summary reports), or -1
 JI_DENSITY_TABLE = 6  # first row of the jump's interpolated density in ``pieces``, or -1: exact density
 JI_RECORD = 7  # 1: record the time series, events and deployments (series mode)
-N_JI = 8
+JI_HORIZONTAL = 8  # 1: integrate the horizontal motion (N_STATE components), 0: vertical only
+JI_WIND_START = 9  # rows of the wind pool ``winds`` (W_*), lowest first
+JI_WIND_COUNT = 10
+JI_STEERING = 11  # STEER_*: how a lifting canopy is flown
+N_JI = 12
 
 # --- per canopy -----------------------------------------------------------------------------------
 CF_DRAG_AREA = 0  # full Cd*A [m^2]
@@ -70,12 +90,14 @@ CF_TRIGGER_B = 3  # the AAD's speed [m/s]
 CF_INFLATION_A = 4  # tau [s], or the logistic midpoint [s]
 CF_INFLATION_B = 5  # the logistic rate [1/s]
 CF_INFLATION_START = 6  # the logistic sigmoid at line stretch [-]
-N_CF = 7
+CF_LIFT_AREA = 7  # C_L S at trim [m^2]: 0 for a canopy of pure drag
+N_CF = 8
 
 CI_TRIGGER = 0  # TRIGGER_*
 CI_INFLATION = 1  # INFLATION_*
 CI_RELEASES = 2  # index of the canopy released at this one's deployment, or -1
-N_CI = 3
+CI_FLIES = 3  # 1: a gliding canopy whose drag area includes the pilot's (it replaces the jumper's)
+N_CI = 4
 
 # --- per atmosphere -------------------------------------------------------------------------------
 AF_MIN = 0
@@ -123,134 +145,31 @@ TRIGGER_AAD = 3
 #: own): it is evaluated by a Python hook, so the jump runs on the interpreted core.
 PYTHON_MODEL = 99
 
+#: Wind pool columns: geometric altitude MSL [m], east and north components [m/s].
+W_ALTITUDE = 0
+W_EAST = 1
+W_NORTH = 2
+N_W = 3
+
+#: How a lifting canopy is steered (``JI_STEERING``).
+STEER_FIXED = 0  # a fixed heading
+STEER_INTO_WIND = 1  # facing the wind at its height
+STEER_TARGET = 2  # toward the target (into the wind over it)
+STEER_PATTERN = 3  # toward the target, then downwind, base and final legs by height
+STEERING_NAMES = ("heading", "into_wind", "target", "pattern")
+
+#: The heading a segment's lifting body is flown to (``QI_COMMAND``): fixed, at an angle from
+#: the direction the wind blows from (``Q_COMMAND_ANGLE``), or toward the target.
+COMMAND_FIXED = 0
+COMMAND_WIND = 1
+COMMAND_TARGET = 2
+
 INFLATION_EXPONENTIAL = 0
 INFLATION_INSTANT = 1
 INFLATION_LOGISTIC = 2
 
-# --- results --------------------------------------------------------------------------------------
-#: Float columns of the kernel's output, in the order of :class:`skydyn.results.Summary` (less its
-#: ``status``), then the step count and three numbers describing a failure.
-OUTPUT_FIELDS = (
-    "max_speed",
-    "max_speed_time",
-    "max_speed_altitude",
-    "deploy_time",
-    "deploy_altitude",
-    "deploy_speed",
-    "peak_deceleration_g",
-    "peak_deceleration_time",
-    "impact_speed",
-    "landing_time",
-    "freefall_time",
-    "canopy_time",
-    "final_time",
-    "final_altitude",
-    "final_speed",
-    "max_mach",
-    "max_mach_time",
-    "mach1_time",
-    "mach1_altitude",
-    "supersonic_time",
-    "ground_altitude",
-    "steps",
-    "error_time",
-    "error_value",
-    "error_detail",
-)
-(
-    O_MAX_SPEED,
-    O_MAX_SPEED_TIME,
-    O_MAX_SPEED_ALTITUDE,
-    O_DEPLOY_TIME,
-    O_DEPLOY_ALTITUDE,
-    O_DEPLOY_SPEED,
-    O_PEAK_G,
-    O_PEAK_TIME,
-    O_IMPACT_SPEED,
-    O_LANDING_TIME,
-    O_FREEFALL_TIME,
-    O_CANOPY_TIME,
-    O_FINAL_TIME,
-    O_FINAL_ALTITUDE,
-    O_FINAL_SPEED,
-    O_MAX_MACH,
-    O_MAX_MACH_TIME,
-    O_MACH1_TIME,
-    O_MACH1_ALTITUDE,
-    O_SUPERSONIC_TIME,
-    O_GROUND_ALTITUDE,
-    O_STEPS,
-    O_ERROR_TIME,
-    O_ERROR_VALUE,
-    O_ERROR_DETAIL,
-) = range(len(OUTPUT_FIELDS))
-N_OUT = len(OUTPUT_FIELDS)
-
-#: Status codes of a jump: how it ended.
-STATUS_LANDED = 0
-STATUS_TIME_LIMIT = 1
-STATUS_UNSTABLE = 2  # error_time: t [s], error_value: the drag's relaxation rate [1/s]
-STATUS_NON_FINITE = 3  # a NaN or infinite state or event value (an altitude outside the atmosphere, say)
-STATUS_ROOT = 4  # an event could not be located within a step (error_value: the event's kind)
-STATUS_SEGMENTS = 5  # more segments than MAX_SEGMENTS (a runaway sequence of events)
-STATUS_NOT_RUN = 6  # not simulated (errors = "record" and the interpreted core raised)
-STATUS_STEPS = 7  # more than MAX_STEPS steps in one segment (error_value: dt)
-STATUS_ROOM = 8  # the time-series buffer is full (series mode only): run again with more rows
-STATUS_BUDGET = 9  # the jump's step budget ran out (the interpreted core's quick try)
-
-STATUS_NAMES = {STATUS_LANDED: "landed", STATUS_TIME_LIMIT: "time_limit"}
-
-#: Where the real negative axis leaves classic RK4's stability region: |lambda dt| <= 2.785.
-RK4_STABILITY_LIMIT = 2.785
-
-#: Upper bound on the segments of one jump. Every event ends a segment, and a jump has a handful
-#: (deployments, line stretches, atmosphere layers, Mach-table nodes); the bound only stops a
-#: runaway loop, which a compiled kernel could not otherwise be interrupted from.
-MAX_SEGMENTS = 1_000_000
-#: Most RK4 steps one segment may take: beyond, the time series alone would need gigabytes, and a
-#: step this small gains nothing over RK4's round-off floor.
-MAX_STEPS = 2_000_000
-
-# --- events ---------------------------------------------------------------------------------------
-#: Event kinds, in the order a segment lists them.
-EV_GROUND = 0
-EV_MAX_SPEED = 1
-EV_MACH1 = 2
-EV_DEPLOY = 3
-EV_LAYER = 4
-EV_MACH_NODE = 5
-EVENT_NAMES = ("ground", "max_speed", "mach1", "deploy", "layer", "mach_node")
-
-# --- time series (series mode) --------------------------------------------------------------------
-#: Columns of a recorded output point.
-S_TIME = 0
-S_ALTITUDE = 1
-S_SPEED = 2
-S_ACCELERATION = 3  # dv/dt on the segment's right-hand side [m/s^2]
-S_DENSITY = 4  # the full model's density [kg/m^3]
-S_MACH = 5
-S_DRAG_AREA = 6  # total drag area [m^2]
-S_INFLATION = 7  # the canopies' drag area over their summed full drag area [-]
-S_PHASE = 8  # PHASE_*
-N_S = 9
-PHASE_FREEFALL = 0
-PHASE_LINE_STRETCH = 1
-PHASE_CANOPY = 2
-PHASE_NAMES = ("freefall", "line_stretch", "canopy")
-
-#: Columns of a recorded event hit: kind, canopy (deployments), time, then the state.
-H_KIND = 0
-H_CANOPY = 1
-H_TIME = 2
-H_STATE = 3
-N_H = H_STATE + N_STATE
-#: Columns of a recorded deployment: canopy, time, altitude, speed, line-stretch time.
-D_CANOPY = 0
-D_TIME = 1
-D_ALTITUDE = 2
-D_SPEED = 3
-D_LINE_STRETCH = 4
-N_D = 5
+# --- results: the summary's columns, status codes, events, the series (:mod:`.records`) ---------
+from .records import *  # noqa: E402, F403
 
 # --- a jump's working scalars (the core's workspace) ----------------------------------------------
 #: One float array ``q`` and one integer array ``qi`` per jump in progress.
@@ -277,7 +196,20 @@ Q_ROW_LOW = 19  # coordinates [low, high) where the current row of ``rows`` appl
 Q_ROW_HIGH = 20
 Q_CANOPY_TOTAL = 21
 Q_STEP_BUDGET = 22
-N_Q = 23
+Q_HORIZONTAL_RATIO = 23
+Q_JUMPER_LIFT_AREA = 24
+Q_WIND_ALTITUDE = 25  # the segment's wind: its value at Q_WIND_ALTITUDE and slopes [1/s]
+Q_WIND_EAST = 26
+Q_WIND_NORTH = 27
+Q_WIND_EAST_SLOPE = 28
+Q_WIND_NORTH_SLOPE = 29
+Q_HEADING_EAST = 30  # the fixed heading's unit vector
+Q_HEADING_NORTH = 31
+Q_COMMAND_ANGLE = 32  # COMMAND_WIND: the heading's angle from the wind's direction [rad]
+Q_TARGET_EAST = 33
+Q_TARGET_NORTH = 34
+Q_BANK = 35
+N_Q = 36
 
 QI_GRAVITY = 0
 QI_AIR = 1
@@ -286,7 +218,9 @@ QI_MACH = 3  # 1 when the jumper's C_D depends on the Mach number
 QI_FIRST_CELL = 4  # the current piece's first row of ``cells``, or -1: exact density
 QI_CELLS = 5
 QI_ROW = 6  # the row of ``rows`` that applies in [Q_ROW_LOW, Q_ROW_HIGH)
-N_QI = 7
+QI_STATE = 7  # the components integrated: VERTICAL_STATE or N_STATE
+QI_COMMAND = 8  # COMMAND_*: the segment's heading command
+N_QI = 9
 
 #: Outcomes of locating an event.
 ROOT_OK = 0
@@ -327,7 +261,13 @@ A_ERROR_VALUE = 18
 A_ERROR_DETAIL = 19
 A_T = 20  # the time of the current state
 A_T_END = 21  # where the segment ends unless an event ends it first
-N_A = 22
+A_FIRST_E = 22  # the first deployment's position
+A_FIRST_N = 23
+A_DEPLOY_E = 24  # the main's
+A_DEPLOY_N = 25
+A_EXIT_E = 26  # the exit's position
+A_EXIT_N = 27
+N_A = 28
 
 #: Integers ``book[B_*]``.
 B_CODE = 0  # -1 while running, then a STATUS_*

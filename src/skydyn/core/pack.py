@@ -14,6 +14,7 @@ This module needs numpy only.
 from __future__ import annotations
 
 import contextlib
+import math
 import weakref
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -90,6 +91,7 @@ class CompiledBatch:
     mach: NDArray[np.float64]
     pieces: NDArray[np.float64]
     cells: NDArray[np.float64]
+    winds: NDArray[np.float64]
 
     def arrays(self) -> tuple[NDArray[Any], ...]:
         """The arrays in the core's argument order."""
@@ -105,6 +107,7 @@ class CompiledBatch:
             self.mach,
             self.pieces,
             self.cells,
+            self.winds,
         )
 
     def __len__(self) -> int:
@@ -135,6 +138,8 @@ class _Pool:
         self.rows: list[list[float]] = []
         self.breakpoints: list[float] = []
         self.mach: list[tuple[float, float]] = []
+        self.winds: list[tuple[float, float, float]] = []
+        self._wind_index: dict[Any, int] = {}
         self._air_index: dict[Any, int] = {}
         self.keys: list[Any] = []
         self._air_by_id: dict[int, tuple[Atmosphere, int]] = {}
@@ -166,6 +171,18 @@ class _Pool:
             self.breakpoints.extend(model.breakpoints)
         self._air_by_id[id(air)] = (air, index)
         return index
+
+    def wind(self, wind: Any) -> tuple[int, int]:
+        """(start, count) of a wind profile's levels in the pool (none for a calm wind)."""
+        if wind.is_calm:
+            return 0, 0
+        key = (wind.altitudes, wind.east, wind.north)
+        start = self._wind_index.get(key)
+        if start is None:
+            start = len(self.winds)
+            self._wind_index[key] = start
+            self.winds.extend(zip(wind.altitudes, wind.east, wind.north, strict=True))
+        return start, len(wind.altitudes)
 
     def mach_table(self, table: MachTable) -> tuple[int, int]:
         """(start, count) of a Mach table's rows in the pool."""
@@ -238,6 +255,7 @@ def compile_scenarios(
         np.asarray(pool.mach, dtype=float).reshape(-1, 2),
         pieces,
         cells,
+        np.asarray(pool.winds, dtype=float).reshape(-1, L.N_W),
     )
 
 
@@ -261,6 +279,33 @@ def _pack_jump(scenario: Any, jf: NDArray[np.float64], ji: NDArray[np.int64], po
     ji[L.JI_CANOPIES] = len(scenario.canopies)
     names = [c.name for c in scenario.canopies]
     ji[L.JI_MAIN] = names.index("main") if "main" in names else -1
+    _pack_horizontal(scenario, jf, ji, pool)
+
+
+def _pack_horizontal(scenario: Any, jf: NDArray[np.float64], ji: NDArray[np.int64], pool: _Pool) -> None:
+    """The horizontal numbers: exit position and ground velocity, wind, lift and steering."""
+    jumper, steering, aircraft = scenario.jumper, scenario.steering, scenario.aircraft
+    jf[L.JF_EXIT_EAST], jf[L.JF_EXIT_NORTH] = scenario.exit_position
+    jf[L.JF_HORIZONTAL_DRAG_RATIO] = jumper.horizontal_drag_ratio
+    jf[L.JF_JUMPER_LIFT_AREA] = jumper.lift_area
+    if not scenario.horizontal:
+        return
+    ji[L.JI_HORIZONTAL] = 1
+    ji[L.JI_WIND_START], ji[L.JI_WIND_COUNT] = pool.wind(scenario.wind)
+    east, north = aircraft.velocity()
+    wind_east, wind_north = scenario.wind.at(scenario.exit_altitude)
+    jf[L.JF_EXIT_EAST_SPEED] = east + wind_east
+    jf[L.JF_EXIT_NORTH_SPEED] = north + wind_north
+    freefall = steering.freefall_heading if steering.freefall_heading is not None else aircraft.heading
+    jf[L.JF_FREEFALL_HEADING] = math.radians(freefall)
+    jf[L.JF_HEADING] = math.radians(steering.heading)
+    jf[L.JF_TARGET_EAST], jf[L.JF_TARGET_NORTH] = scenario.landing_target
+    jf[L.JF_DOWNWIND_HEIGHT] = steering.downwind_height
+    jf[L.JF_BASE_HEIGHT] = steering.base_height
+    jf[L.JF_FINAL_HEIGHT] = steering.final_height
+    jf[L.JF_BANK] = math.radians(steering.bank)
+    jf[L.JF_HAND] = 1.0 if steering.hand == "left" else -1.0
+    ji[L.JI_STEERING] = L.STEERING_NAMES.index(steering.mode)
 
 
 def _pack_canopies(
@@ -278,6 +323,8 @@ def _pack_canopies(
         canopy_i[c, L.CI_TRIGGER] = trigger_kind
         canopy_i[c, L.CI_INFLATION] = inflation_kind
         canopy_i[c, L.CI_RELEASES] = names.index(canopy.releases) if canopy.releases is not None else -1
+        row[L.CF_LIFT_AREA] = canopy.lift_area
+        canopy_i[c, L.CI_FLIES] = 1 if canopy.includes_pilot else 0
 
 
 def _pack_cells(

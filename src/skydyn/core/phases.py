@@ -49,11 +49,15 @@ def deploy(c, t, y, acc, book, pending, m, hits, deploys):
         acc[L.A_FIRST_T] = t
         acc[L.A_FIRST_H] = h
         acc[L.A_FIRST_V] = v
+        acc[L.A_FIRST_E] = y[L.EAST]
+        acc[L.A_FIRST_N] = y[L.NORTH]
         book[L.B_DEPLOYED] = 1
     if c == book[L.B_MAIN]:
         acc[L.A_DEPLOY_T] = t
         acc[L.A_DEPLOY_H] = h
         acc[L.A_DEPLOY_V] = v
+        acc[L.A_DEPLOY_E] = y[L.EAST]
+        acc[L.A_DEPLOY_N] = y[L.NORTH]
     if book[L.B_RECORD] != 0:
         record_hit(hits, book, L.EV_DEPLOY, c, t, y)
         d = book[L.B_DEPLOYS]
@@ -62,6 +66,8 @@ def deploy(c, t, y, acc, book, pending, m, hits, deploys):
         deploys[d, L.D_ALTITUDE] = h
         deploys[d, L.D_SPEED] = v
         deploys[d, L.D_LINE_STRETCH] = stretch[c]
+        deploys[d, L.D_EAST] = y[L.EAST]
+        deploys[d, L.D_NORTH] = y[L.NORTH]
         book[L.B_DEPLOYS] = d + 1
 
 
@@ -162,9 +168,10 @@ def _add_event(ev, n, kind, c, level, direction, terminal):
 
 
 @jit()
-def plan_events(next_layer, mach_now, book, pending, ev, m):
+def plan_events(next_layer, next_level, mach_now, book, pending, ev, m):
     """List the segment's events: ground, speed maximum, Mach 1, each pending trigger, the next
-    breakpoint below, and the Mach-table nodes the jumper is not on (``mach_now``: its Mach)."""
+    breakpoint below, the next wind level or pattern leg below, and the Mach-table nodes the
+    jumper is not on (``mach_now``: its Mach)."""
     mach_table = m[3]
     n = _add_event(ev, 0, L.EV_GROUND, 0, 0.0, -1, 1)
     n = _add_event(ev, n, L.EV_MAX_SPEED, 0, 0.0, -1, 0)
@@ -173,6 +180,8 @@ def plan_events(next_layer, mach_now, book, pending, ev, m):
         n = _add_event(ev, n, L.EV_DEPLOY, pending[k], 0.0, 1, 1)
     if next_layer > -np.inf:
         n = _add_event(ev, n, L.EV_LAYER, 0, next_layer, -1, 1)
+    if next_level > -np.inf and next_level > m[0][L.Q_GROUND]:
+        n = _add_event(ev, n, L.EV_LEVEL, 0, next_level, -1, 1)
     if m[1][L.QI_MACH] != 0:
         for k in range(1, mach_table.shape[0] - 1):
             node = mach_table[k, 0]

@@ -24,6 +24,7 @@ from __future__ import annotations
 from . import layout as L
 from .air import density, piece_density, speed_of_sound
 from .drag import canopy_area, jumper_drag_area
+from .flight import airspeed, flight_derivative, flight_relaxation_rate
 from .gravity import gravity
 from .jit import jit
 
@@ -36,9 +37,12 @@ def derivative(t, y, area, dydt, row, m):
 
     The density is the segment's smooth piece's (the altitude clamped to [lower, top]); the
     Mach number is computed only for a jumper whose drag depends on it (0 otherwise). Returns
-    (density [kg/m^3], Mach number), which the caller reuses.
+    (density [kg/m^3], Mach number), which the caller reuses. A jump with horizontal motion
+    has the full state's right-hand side (:func:`skydyn.core.flight.flight_derivative`).
     """
     q, qi, rows, mach_table, cells = m[0], m[1], m[2], m[3], m[4]
+    if qi[L.QI_STATE] != L.VERTICAL_STATE:
+        return flight_derivative(t, y, area, dydt, row, m)
     h = y[L.ALTITUDE]
     v = y[L.DOWNWARD_SPEED]
     mach = 0.0
@@ -69,12 +73,14 @@ def derivative_at(t, y, dydt, row, m):
 
 @jit(inline=True)
 def mach_number(y, m):
-    """|v| / a(h): the Mach number of state y."""
+    """|V| / a(h): the Mach number of state y (|V| the airspeed; |v| without horizontal motion)."""
+    if m[1][L.QI_STATE] != L.VERTICAL_STATE:
+        return airspeed(y, m[0]) / speed_of_sound(m[0], m[1], m[2], y[L.ALTITUDE])
     return abs(y[L.DOWNWARD_SPEED]) / speed_of_sound(m[0], m[1], m[2], y[L.ALTITUDE])
 
 
 @jit(inline=True)
-def relaxation_rate(y, area, mach, rho_now, m):
+def relaxation_rate(t, y, area, mach, rho_now, m):
     """|d(dv/dt)/dv| = CdA rho |v| / m [1/s], the stiffest rate of the system.
 
     A fixed step ``dt`` is stable for RK4 while ``dt`` times it is at most
@@ -84,6 +90,8 @@ def relaxation_rate(y, area, mach, rho_now, m):
     q, qi, rows, mach_table = m[0], m[1], m[2], m[3]
     h = y[L.ALTITUDE]
     rho = rho_now if q[L.Q_LOWER] <= h <= q[L.Q_TOP] else density(q, qi, rows, h)
+    if qi[L.QI_STATE] != L.VERTICAL_STATE:
+        return flight_relaxation_rate(y, area, t, mach, rho, m)
     jumper = jumper_drag_area(q, mach_table, mach) if qi[L.QI_MACH] != 0 else q[L.Q_JUMPER_DRAG_AREA]
     total = jumper + area if qi[L.QI_OPEN] > 0 else jumper
     return total * rho * abs(y[L.DOWNWARD_SPEED]) / q[L.Q_MASS]

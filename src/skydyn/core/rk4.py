@@ -2,8 +2,8 @@
 
 Every stage evaluates the right-hand side, and so the density and drag area, at its own time
 and state; k4 uses ``y + dt k3`` (the paper's Algorithm 1 freezes the density for the whole step
-and uses ``y + k3/2``; see ``docs/paper.md``). The loops run over ``N_STATE`` components, so a
-new state component needs no change here.
+and uses ``y + k3/2``; see ``docs/paper.md``). The loops run over the jump's integrated components
+(``QI_STATE``: the vertical two, or all ``N_STATE``), so a new state component needs no change here.
 
 Two forms: :func:`rk4_stages` for the main stepping loop, which reuses the derivative at the
 end of one step as k1 of the next and evaluates the right-hand side in one place so that numba
@@ -29,6 +29,7 @@ def rk4_stages(t, y, dt, k, area_end, t_new, y_new, stage, m):
     states. Returns the density, Mach number and canopy drag area at the step's end.
     """
     qi, canopy_f, canopy_i, opened, stretch = m[1], m[5], m[6], m[7], m[8]
+    n = qi[L.QI_STATE]
     half = 0.5 * dt
     t_half = t + half
     area_half = 0.0
@@ -41,15 +42,15 @@ def rk4_stages(t, y, dt, k, area_end, t_new, y_new, stage, m):
             area_new = canopy_area(t_new, qi, canopy_f, canopy_i, opened, stretch)
         if s <= 2:
             ts, area = t_half, area_half
-            for i in range(L.N_STATE):
+            for i in range(n):
                 stage[i] = y[i] + half * k[s - 1, i]
         elif s == 3:
             ts, area = t + dt, area_end
-            for i in range(L.N_STATE):
+            for i in range(n):
                 stage[i] = y[i] + dt * k[2, i]
         else:
             sixth = dt / 6.0
-            for i in range(L.N_STATE):
+            for i in range(n):
                 y_new[i] = y[i] + sixth * (k[0, i] + 2.0 * k[1, i] + 2.0 * k[2, i] + k[3, i])
                 stage[i] = y_new[i]
             ts, area = t_new, area_new
@@ -66,21 +67,22 @@ def rk4_step(t, y, dt, y_new, scratch, m):
     The same operations as :func:`rk4_stages`; ``scratch`` has five rows (k1–k4, a stage state).
     """
     qi, canopy_f, canopy_i, opened, stretch = m[1], m[5], m[6], m[7], m[8]
+    n = qi[L.QI_STATE]
     derivative_at(t, y, scratch, 0, m)
     half = 0.5 * dt
     t_half = t + half
     area_half = canopy_area_at(t_half, qi, canopy_f, canopy_i, opened, stretch)
     stage = scratch[4]
-    for i in range(L.N_STATE):
+    for i in range(n):
         stage[i] = y[i] + half * scratch[0, i]
     derivative(t_half, stage, area_half, scratch, 1, m)
-    for i in range(L.N_STATE):
+    for i in range(n):
         stage[i] = y[i] + half * scratch[1, i]
     derivative(t_half, stage, area_half, scratch, 2, m)
-    for i in range(L.N_STATE):
+    for i in range(n):
         stage[i] = y[i] + dt * scratch[2, i]
     area_end = canopy_area_at(t + dt, qi, canopy_f, canopy_i, opened, stretch)
     derivative(t + dt, stage, area_end, scratch, 3, m)
     sixth = dt / 6.0
-    for i in range(L.N_STATE):
+    for i in range(n):
         y_new[i] = y[i] + sixth * (scratch[0, i] + 2.0 * scratch[1, i] + 2.0 * scratch[2, i] + scratch[3, i])

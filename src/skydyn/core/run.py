@@ -94,12 +94,40 @@ def core_functions(scenario: Any) -> Any:
     if compilable(scenario):
         from types import SimpleNamespace
 
-        from . import air, bookkeeping, drag, drivers, events, jump, maxima, phases, rhs, rk4, segment
+        from . import (
+            air,
+            bookkeeping,
+            drag,
+            drivers,
+            events,
+            flight,
+            flightplan,
+            jump,
+            maxima,
+            phases,
+            rhs,
+            rk4,
+            segment,
+        )
         from .jit import compile_core
 
         compile_core()
 
-        modules = (air, drag, rhs, rk4, events, maxima, phases, bookkeeping, segment, jump, drivers)
+        modules = (
+            air,
+            drag,
+            flight,
+            flightplan,
+            rhs,
+            rk4,
+            events,
+            maxima,
+            phases,
+            bookkeeping,
+            segment,
+            jump,
+            drivers,
+        )
         return SimpleNamespace(**{k: v for module in modules for k, v in vars(module).items()})
     from .interpreted import interpreted_core
 
@@ -111,8 +139,8 @@ def open_jump(scenario: Any, t_max: float = 3000.0, record: bool = True) -> Any:
 
     Returns a namespace with ``core`` (:func:`core_functions`), ``m`` (the tuple the core's
     functions take), ``work`` (the workspace), ``book`` and ``acc`` (its bookkeeping),
-    ``breakpoints``, ``pieces`` and ``y`` (the state at exit). The DOP853 reference and the
-    core's tests use it.
+    ``breakpoints``, ``pieces``, ``winds``, ``jf``/``ji`` (its packed numbers) and ``y`` (the
+    state at exit). The DOP853 reference and the core's tests use it.
     """
     from types import SimpleNamespace
 
@@ -126,6 +154,8 @@ def open_jump(scenario: Any, t_max: float = 3000.0, record: bool = True) -> Any:
     breakpoints = batch.breakpoints[start : start + count]
     start, count = ji[L.JI_MACH_START], ji[L.JI_MACH_COUNT]
     mach_table = batch.mach[start : start + count]
+    start, count = ji[L.JI_WIND_START], ji[L.JI_WIND_COUNT]
+    winds = batch.winds[start : start + count]
     work = core.new_workspace(batch.canopy_f.shape[1], batch.mach.shape[0])
     core.start_jump(batch.jump_f[0], ji, batch.air_f[air], batch.air_i[air], work)
     work[12][L.B_RECORD] = 1 if record else 0
@@ -148,6 +178,9 @@ def open_jump(scenario: Any, t_max: float = 3000.0, record: bool = True) -> Any:
         book=work[12],
         breakpoints=breakpoints,
         pieces=batch.pieces,
+        winds=winds,
+        jf=batch.jump_f[0],
+        ji=ji,
         y=work[13][0].copy(),
     )
 

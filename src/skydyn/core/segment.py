@@ -94,7 +94,7 @@ def step_events(t_new, y_new, a_new, mach_new, ev, before, after, book, m):
         kind = ev_kind[e]
         if kind == L.EV_DEPLOY:
             after[e] = trigger_value(m[5], m[6], ev_canopy[e], t_new, y_new)
-        elif kind == L.EV_LAYER:
+        elif kind == L.EV_LAYER or kind == L.EV_LEVEL:
             after[e] = y_new[L.ALTITUDE] - ev_level[e]
         else:
             after[e] = mach_new - ev_level[e]
@@ -167,7 +167,7 @@ def take_state(t, y, step, y_new, delta, ys, m):
     """The state at t + delta on the step from (t, y) into ``ys[Y_HIT]``."""
     hit = ys[Y_HIT]
     if delta == step:
-        for i in range(L.N_STATE):
+        for i in range(m[1][L.QI_STATE]):
             hit[i] = y_new[i]
     else:
         rk4_step(t, y, delta, hit, ys[Y_SCRATCH:], m)
@@ -208,6 +208,7 @@ def integrate_segment(
     each step (the drag area can grow within it, as a canopy inflates).
     """
     qi = m[1]
+    n_state = qi[L.QI_STATE]
     y, y_new, k = ys[Y_NOW], ys[Y_NEW], ys[Y_K : Y_K + 5]
     has_mach = qi[L.QI_MACH] != 0
     with_canopy = qi[L.QI_OPEN] > 0
@@ -231,8 +232,8 @@ def integrate_segment(
             return
         step = dt if t + dt * (1.0 + 1e-9) < t_end else t_end - t
         area_end = canopy_area(t + step, qi, m[5], m[6], m[7], m[8])
-        rate_start = relaxation_rate(y, area, mach, rho, m)
-        rate_end = relaxation_rate(y, area_end, mach, rho, m)
+        rate_start = relaxation_rate(t, y, area, mach, rho, m)
+        rate_end = relaxation_rate(t + step, y, area_end, mach, rho, m)
         rate = rate_end if rate_end > rate_start else rate_start
         if rate * step > RK4_STABILITY_LIMIT:
             fail(acc, book, L.STATUS_UNSTABLE, t, rate, np.nan)
@@ -261,7 +262,7 @@ def integrate_segment(
                 end_at_event(hit_t, ys, acc, book, trackers, series, phase, m)
                 return
         t = t_new
-        for i in range(L.N_STATE):
+        for i in range(n_state):
             y[i] = y_new[i]
             k[0, i] = k[4, i]
         area = area_new
@@ -282,7 +283,7 @@ def integrate_segment(
 def end_at_event(t, ys, acc, book, trackers, series, phase, m):
     """End the segment at a terminal event at t, its state in ``ys[Y_HIT]``: the last output point."""
     y = ys[Y_NOW]
-    for i in range(L.N_STATE):
+    for i in range(m[1][L.QI_STATE]):
         y[i] = ys[Y_HIT, i]
     acc[L.A_T] = t
     derivative_at(t, y, ys, Y_SCRATCH, m)

@@ -147,6 +147,7 @@ def chunk(batch: CompiledBatch, start: int, stop: int) -> CompiledBatch:
         batch.mach,
         batch.pieces,
         batch.cells,
+        batch.winds,
     )
 
 
@@ -164,6 +165,7 @@ def _repeated(template: CompiledBatch, n: int) -> CompiledBatch:
         template.mach,
         template.pieces,
         template.cells,
+        template.winds,
     )
 
 

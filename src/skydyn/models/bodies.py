@@ -9,6 +9,7 @@ from ..checks import ParameterError, check_range
 from ..constants import STANDARD_GRAVITY
 from .aerodynamics import MachTable
 from .inflation import ExponentialInflation, InflationLaw
+from .polar import GlidePolar
 from .triggers import AltitudeTrigger, Trigger
 
 #: Density [kg/m^3] and gravity [m/s^2] of the U.S. Standard Atmosphere at sea level, the
@@ -40,6 +41,16 @@ class Jumper:
         :class:`~skydyn.models.aerodynamics.MachTable` of C_D against Mach number.
     area : float
         Reference (frontal) area [m^2], in (0, 50]. Default 0.7 m^2.
+    horizontal_drag_ratio : float
+        The drag area the jumper shows a horizontal relative wind over the one it shows the
+        vertical relative wind [-], in (0, 5]. Default 1 (the same drag every way). A belly
+        flyer shows its chest to the air below and its head to the air ahead: the
+        "Slick Sin" skydiver of hartmandrector/polar has C_D 0.467 head-on and 1.505 flat, a
+        ratio of 0.31 (FLIGHT-REFERENCE.md §2). It acts only with horizontal motion (the
+        aircraft's throw, wind).
+    lift_coefficient : float
+        Trim lift coefficient on ``area`` [-], in [0, 5]: a wingsuit or a tracking suit flies
+        (:mod:`skydyn.models.polar`). Default 0: drag only.
 
     Use :meth:`from_drag_area` when only the product ``Cd * A`` is known.
     """
@@ -47,12 +58,33 @@ class Jumper:
     mass: float = 80.0
     drag_coefficient: float | MachTable = 1.0
     area: float = 0.7
+    horizontal_drag_ratio: float = 1.0
+    lift_coefficient: float = 0.0
 
     def __post_init__(self) -> None:
         check_range("mass", self.mass, 0.0, 1000.0, "kg", low_open=True)
         if not isinstance(self.drag_coefficient, MachTable):
             check_range("drag_coefficient", self.drag_coefficient, 0.0, 10.0, "", low_open=True)
         check_range("area", self.area, 0.0, 50.0, "m^2", low_open=True)
+        check_range("horizontal_drag_ratio", self.horizontal_drag_ratio, 0.0, 5.0, "", low_open=True)
+        check_range("lift_coefficient", self.lift_coefficient, 0.0, 5.0, "")
+
+    @property
+    def lift_area(self) -> float:
+        """C_L S in freefall [m^2]: 0 for a jumper without lift."""
+        return self.lift_coefficient * self.area
+
+    @classmethod
+    def flying(
+        cls, mass: float, area: float, polar: GlidePolar, lift_coefficient: float, **options: object
+    ) -> Jumper:
+        """A jumper with lift (a wingsuit, a tracking suit) flown at ``lift_coefficient`` on ``polar``.
+
+        ``mass`` [kg], ``area`` the polar's reference area [m^2]; the drag coefficient is the
+        polar's at the trim lift coefficient.
+        """
+        drag = polar.drag(lift_coefficient)
+        return cls(mass=mass, drag_coefficient=drag, area=area, lift_coefficient=lift_coefficient, **options)  # type: ignore[arg-type]
 
     @classmethod
     def from_drag_area(cls, mass: float, drag_area: float) -> Jumper:
@@ -140,13 +172,22 @@ class Canopy:
     max_deploy_speed : float, optional
         The manufacturer's maximum deployment speed [m/s]; faster openings are
         flagged.
+    lift_coefficient : float
+        Trim lift coefficient on ``area`` [-], in [0, 5]. Default 0: a canopy of pure drag (a
+        round canopy, a drogue), which drifts with the wind. A ram-air canopy flies
+        (:meth:`ram_air`), steered as the jump's :class:`~skydyn.models.flight.Steering` says.
+    includes_pilot : bool
+        Whether ``drag_coefficient`` is the whole system's, the pilot's and the lines' drag
+        included (C_D = C_D,canopy + (C_D A)_pilot / S + (C_D A)_lines / S): the jumper's
+        freefall drag and lift then fade out as this canopy inflates. Default False (the
+        paper's model: the jumper's freefall drag stays).
 
     Notes
     -----
     A ram-air canopy descends slowly because it flies: its lift, not its drag,
-    carries most of the weight. Modelled as pure drag, as here and in the
-    paper, it needs an effective drag area several times its planform area to
-    match a real descent rate.
+    carries most of the weight. Modelled as pure drag, as in the paper, it needs an
+    effective drag area several times its planform area to match a real descent
+    rate; :meth:`ram_air` gives it lift.
     """
 
     area: float = 25.0
@@ -158,9 +199,12 @@ class Canopy:
     trigger: Trigger | None = None
     releases: str | None = None
     max_deploy_speed: float | None = None
+    lift_coefficient: float = 0.0
+    includes_pilot: bool = False
 
     def __post_init__(self) -> None:
         check_range("canopy_area", self.area, 0.0, 5000.0, "m^2", low_open=True)
+        check_range("canopy lift_coefficient", self.lift_coefficient, 0.0, 5.0, "")
         check_range("canopy_cd", self.drag_coefficient, 0.0, 10.0, "", low_open=True)
         check_range("line_stretch_time", self.line_stretch_time, 0.0, 60.0, "s")
         if self.trigger is None:
@@ -178,6 +222,45 @@ class Canopy:
     def drag_area(self) -> float:
         """Full drag area Cd*A [m^2]."""
         return self.drag_coefficient * self.area
+
+    @property
+    def lift_area(self) -> float:
+        """Full lift area C_L S [m^2] at trim: 0 for a canopy of pure drag."""
+        return self.lift_coefficient * self.area
+
+    @property
+    def flies(self) -> bool:
+        """Whether the canopy has lift or carries the pilot's drag (it is then steered)."""
+        return self.lift_coefficient > 0.0 or self.includes_pilot
+
+    @classmethod
+    def ram_air(
+        cls,
+        area: float,
+        polar: GlidePolar,
+        lift_coefficient: float,
+        pilot_drag_area: float,
+        line_drag_area: float,
+        **options: object,
+    ) -> Canopy:
+        """A gliding ram-air canopy of ``area`` [m^2] flown at ``lift_coefficient`` on ``polar``.
+
+        The system's drag coefficient is the canopy's polar C_D plus the pilot's and the lines'
+        drag areas [m^2] over the area (FLIGHT-REFERENCE.md §2, after B. LeBlanc, Performance
+        Designs, "Advanced Wing Loading Concepts"): two sizes of one canopy at the same wing
+        loading do not fly alike.
+        """
+        check_range("pilot_drag_area", pilot_drag_area, 0.0, 10.0, "m^2")
+        check_range("line_drag_area", line_drag_area, 0.0, 10.0, "m^2")
+        check_range("canopy_area", area, 0.0, 5000.0, "m^2", low_open=True)
+        drag = polar.drag(lift_coefficient) + (pilot_drag_area + line_drag_area) / area
+        return cls(
+            area=area,
+            drag_coefficient=drag,
+            lift_coefficient=lift_coefficient,
+            includes_pilot=True,
+            **options,  # type: ignore[arg-type]
+        )
 
     @property
     def deploys_at_altitude(self) -> bool:

@@ -1,0 +1,239 @@
+"""The horizontal right-hand side: a point mass in wind, with drag and lift, steered by heading.
+
+A local east-north-up frame over a flat Earth (no Coriolis or curvature terms: over a jump's
+few kilometres they are below 0.1 % of the drag). With ``V = (u_e - w_e, u_n - w_n, -v)`` the
+velocity relative to the air (``w(h)`` the wind, ``v`` the downward speed) and ``q = rho |V|^2/2``
+(FLIGHT-REFERENCE.md §1–2; e.g. Etkin, *Dynamics of Atmospheric Flight*, 1972, ch. 4)::
+
+    m dV/dt = m g  -  q (CdA) V/|V|  +  q (C_L S) l
+
+The drag area is the jumper's plus the open canopies'; the jumper's may be smaller against the
+horizontal relative wind than the vertical one (``JF_HORIZONTAL_DRAG_RATIO``: a belly flyer
+shows its chest to the air below and its head to the air ahead). A gliding canopy's drag area
+includes the pilot's and the lines' (its polar's C_D is the system's), so it takes the jumper's
+freefall drag and lift out as it inflates.
+
+The lift's direction ``l`` is perpendicular to V and to the wing's span: ``l = s x V / |s x V|``
+with ``s`` the span's unit vector (toward the right wing tip), horizontal and perpendicular to
+the reference heading ``d``, tilted by the bank angle ``phi`` (right wing down for a right
+turn). The reference heading is the direction of the horizontal relative wind plus 1 m/s along
+the commanded heading, so that a canopy opening in a vertical relative wind is pulled forward
+along its command, and a canopy flying its command has ``d`` exactly along its track. The bank
+follows the heading error ``e`` (command less reference): ``phi = phi_max tanh(e / 15°)`` —
+smooth, so RK4 keeps its order through turns. A steady coordinated turn is then flown at
+``tan(phi) = omega V / g``, and its descent rate rises as ``1/sqrt(cos phi)``, as a canopy's
+does (the dropzone.com Skydiving Handbook, ch. 6).
+"""
+
+from __future__ import annotations
+
+import math
+
+from . import layout as L
+from .air import piece_density, speed_of_sound
+from .drag import inflated_fraction, jumper_drag_area
+from .gravity import gravity
+from .jit import jit
+
+#: The speed along the commanded heading added to the horizontal relative wind to define the
+#: reference heading [m/s]: it only matters while the relative wind is nearly vertical.
+REFERENCE_NUDGE = 1.0
+#: The heading error at which the bank is tanh(1) = 76 % of its largest [rad] (15°).
+BANK_ERROR_SCALE = math.radians(15.0)
+#: The distance from the target within which a canopy steering to it faces the wind [m].
+TARGET_RADIUS = 20.0
+
+
+@jit(inline=True)
+def attitude_factor(path_angle, drag_area, lift_area):
+    """C_L over its trim value for a body at ``path_angle`` below the horizon [rad] (relative wind).
+
+    A wing rigged at a fixed attitude (a canopy hangs its pilot at a fixed angle of incidence)
+    meets the air at its trim angle of attack only on its trim path, atan(C_D / C_L); off it,
+    steeper (a canopy opening in a vertical relative wind, at a high angle of attack, stalled)
+    or shallower (zooming above its path, unloaded), it lifts less. skydyn takes
+    ``cos^2(path - trim path)``: 1 on the trim path, with zero slope there (the steady glide is
+    the polar's), and falling to sin^2 of the trim path angle (6 % for a 3:1 glide) in a
+    vertical relative wind, never negative. A stated model, not a measured lift curve: it keeps
+    the point mass from looping after an opening at speed (lift growing as V^2) and from being
+    pushed backward out of a vertical descent, and the glide settles on its polar.
+    """
+    off = path_angle - math.atan2(drag_area, lift_area)
+    c = math.cos(off)
+    return c * c
+
+
+@jit(inline=True)
+def wind_at(h, q):
+    """(east, north) [m/s]: the segment's wind at h, linear in altitude from its table cell."""
+    dz = h - q[L.Q_WIND_ALTITUDE]
+    return q[L.Q_WIND_EAST] + q[L.Q_WIND_EAST_SLOPE] * dz, q[L.Q_WIND_NORTH] + q[L.Q_WIND_NORTH_SLOPE] * dz
+
+
+@jit(inline=True)
+def airspeed(y, q):
+    """|V| [m/s]: the speed relative to the air of a state with horizontal motion."""
+    we, wn = wind_at(y[L.ALTITUDE], q)
+    re = y[L.EAST_SPEED] - we
+    rn = y[L.NORTH_SPEED] - wn
+    v = y[L.DOWNWARD_SPEED]
+    return math.sqrt(re * re + rn * rn + v * v)
+
+
+@jit()
+def canopy_lift(t, path_angle, qi, canopy_f, canopy_i, opened, stretch):
+    """(lift area C_L S [m^2], inflated fraction of the gliding canopies [-]) of the open canopies
+    at ``path_angle`` below the horizon [rad] (:func:`attitude_factor`)."""
+    lift = 0.0
+    flying = 0.0
+    for k in range(qi[L.QI_OPEN]):
+        c = opened[k]
+        if canopy_i[c, L.CI_FLIES] == 0 and canopy_f[c, L.CF_LIFT_AREA] == 0.0:
+            continue
+        f = inflated_fraction(
+            canopy_i[c, L.CI_INFLATION],
+            canopy_f[c, L.CF_INFLATION_A],
+            canopy_f[c, L.CF_INFLATION_B],
+            canopy_f[c, L.CF_INFLATION_START],
+            c,
+            t - stretch[c],
+        )
+        area = canopy_f[c, L.CF_LIFT_AREA]
+        if area != 0.0:
+            lift += area * f * attitude_factor(path_angle, canopy_f[c, L.CF_DRAG_AREA], area)
+        if canopy_i[c, L.CI_FLIES] != 0 and f > flying:
+            flying = f
+    return lift, flying
+
+
+@jit(inline=True)
+def command(y, we, wn, q, qi):
+    """The commanded heading's unit vector (east, north) for the segment's command."""
+    ce, cn = q[L.Q_HEADING_EAST], q[L.Q_HEADING_NORTH]
+    kind = qi[L.QI_COMMAND]
+    if kind == L.COMMAND_FIXED:
+        return ce, cn
+    # Facing the wind (the fixed heading where it is calm), turned by the command's angle.
+    fe, fn = -we + 0.01 * ce, -wn + 0.01 * cn
+    norm = math.sqrt(fe * fe + fn * fn)
+    fe, fn = fe / norm, fn / norm
+    if kind == L.COMMAND_WIND:
+        a = q[L.Q_COMMAND_ANGLE]
+        ca, sa = math.cos(a), math.sin(a)
+        # A heading angle a clockwise from the into-wind heading.
+        return fe * ca + fn * sa, -fe * sa + fn * ca
+    de = q[L.Q_TARGET_EAST] - y[L.EAST] + TARGET_RADIUS * fe
+    dn = q[L.Q_TARGET_NORTH] - y[L.NORTH] + TARGET_RADIUS * fn
+    norm = math.sqrt(de * de + dn * dn)
+    if norm == 0.0:
+        return fe, fn
+    return de / norm, dn / norm
+
+
+@jit(inline=True)
+def reference(re, rn, ce, cn):
+    """The reference heading's unit vector: the horizontal relative wind nudged along the command."""
+    de = re + REFERENCE_NUDGE * ce
+    dn = rn + REFERENCE_NUDGE * cn
+    norm = math.sqrt(de * de + dn * dn)
+    if norm == 0.0:
+        return ce, cn
+    return de / norm, dn / norm
+
+
+@jit(inline=True)
+def lift_direction(re, rn, v, de, dn, ce, cn, bank):
+    """The lift's unit vector (east, north, up) for relative velocity (re, rn, -v), reference
+    heading (de, dn) and command (ce, cn)."""
+    error = math.atan2(dn * ce - de * cn, de * ce + dn * cn)  # > 0: the command is to the right
+    phi = bank * math.tanh(error / BANK_ERROR_SCALE)
+    cp, sp = math.cos(phi), math.sin(phi)
+    se, sn, su = cp * dn, -cp * de, -sp  # the span, right wing down by phi
+    vu = -v
+    le = sn * vu - su * rn
+    ln = su * re - se * vu
+    lu = se * rn - sn * re
+    norm = math.sqrt(le * le + ln * ln + lu * lu)
+    if norm == 0.0:
+        return 0.0, 0.0, 0.0
+    return le / norm, ln / norm, lu / norm
+
+
+@jit()
+def flight_derivative(t, y, area, dydt, row, m):
+    """Write dy/dt of the full state at (t, y) into ``dydt[row]``; (density, Mach number).
+
+    ``area`` is the open canopies' drag area at t [m^2]; the segment's wind, heading command and
+    atmosphere piece are in the workspace (``Q_*``).
+    """
+    q, qi, rows, mach_table, cells = m[0], m[1], m[2], m[3], m[4]
+    h = y[L.ALTITUDE]
+    v = y[L.DOWNWARD_SPEED]
+    we, wn = wind_at(h, q)
+    re = y[L.EAST_SPEED] - we
+    rn = y[L.NORTH_SPEED] - wn
+    speed = math.sqrt(re * re + rn * rn + v * v)
+    mach = 0.0
+    if qi[L.QI_MACH] != 0:
+        mach = speed / speed_of_sound(q, qi, rows, h)
+        jumper = jumper_drag_area(q, mach_table, mach)
+    else:
+        jumper = q[L.Q_JUMPER_DRAG_AREA]
+    ce, cn = command(y, we, wn, q, qi)
+    de, dn = reference(re, rn, ce, cn)
+    path = math.atan2(v, re * de + rn * dn)  # below the horizon, in the reference heading's plane
+    lift = q[L.Q_JUMPER_LIFT_AREA]
+    if lift != 0.0:
+        lift *= attitude_factor(path, q[L.Q_JUMPER_DRAG_AREA], lift)
+    scale = 1.0
+    canopies = 0.0
+    if qi[L.QI_OPEN] > 0:
+        canopies = area
+        canopy_lift_area, flying = canopy_lift(t, path, qi, m[5], m[6], m[7], m[8])
+        scale = 1.0 - flying
+        lift = lift * scale + canopy_lift_area
+    vertical = jumper * scale + canopies
+    horizontal = jumper * q[L.Q_HORIZONTAL_RATIO] * scale + canopies
+    clamped = min(max(h, q[L.Q_LOWER]), q[L.Q_TOP])
+    rho = piece_density(q, qi, rows, cells, clamped)
+    k = rho * speed * q[L.Q_HALF_OVER_MASS]
+    down = gravity(q, qi, h) - k * vertical * v
+    east = -k * horizontal * re
+    north = -k * horizontal * rn
+    if lift != 0.0:
+        le, ln, lu = lift_direction(re, rn, v, de, dn, ce, cn, q[L.Q_BANK])
+        force = k * speed * lift
+        east += force * le
+        north += force * ln
+        down -= force * lu
+    dydt[row, L.ALTITUDE] = -v
+    dydt[row, L.DOWNWARD_SPEED] = down
+    dydt[row, L.EAST] = y[L.EAST_SPEED]
+    dydt[row, L.NORTH] = y[L.NORTH_SPEED]
+    dydt[row, L.EAST_SPEED] = east
+    dydt[row, L.NORTH_SPEED] = north
+    return rho, mach
+
+
+@jit()
+def flight_relaxation_rate(y, area, t, mach, rho, m):
+    """A bound on the stiffest rate of the full system [1/s]: (CdA + C_L S) rho |V| / m.
+
+    Quadratic drag relaxes the speed along V at rate CdA rho |V| / m (twice the rate across it);
+    lift rotates V at a rate of the same form. ``rho`` is the density at h.
+    """
+    q, qi = m[0], m[1]
+    jumper = jumper_drag_area(q, m[3], mach) if qi[L.QI_MACH] != 0 else q[L.Q_JUMPER_DRAG_AREA]
+    jumper *= max(1.0, q[L.Q_HORIZONTAL_RATIO])
+    lift = q[L.Q_JUMPER_LIFT_AREA]
+    if qi[L.QI_OPEN] > 0:
+        flying = 0.0
+        canopy_lift_area = 0.0
+        for k in range(qi[L.QI_OPEN]):
+            c = m[7][k]
+            canopy_lift_area += m[5][c, L.CF_LIFT_AREA]
+            if m[6][c, L.CI_FLIES] != 0:
+                flying = 1.0
+        jumper = jumper * (1.0 - flying) + area
+        lift = lift * (1.0 - flying) + canopy_lift_area
+    return (jumper + abs(lift)) * rho * airspeed(y, q) / q[L.Q_MASS]

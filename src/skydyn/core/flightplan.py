@@ -1,0 +1,122 @@
+"""What a segment with horizontal motion flies in: the wind's table cell and the heading command.
+
+The wind is linear in altitude between a table's levels and constant beyond them, so its
+levels are kinks of the right-hand side; a landing pattern's legs change the heading command at
+given heights. Both end segments (the ``EV_LEVEL`` event), and each segment evaluates one
+smooth formula: its wind cell's line and its leg's command, fixed here at the segment's start.
+
+Steering (``JI_STEERING``), once a canopy with lift is open; in freefall a lifting jumper (a
+wingsuit, a tracking suit) holds its freefall heading:
+
+- ``STEER_FIXED``: the canopy's heading;
+- ``STEER_INTO_WIND``: facing the wind at the canopy's height (the fixed heading in calm air);
+- ``STEER_TARGET``: toward the target, facing the wind over it;
+- ``STEER_PATTERN``: toward the target above the downwind leg's height, then the downwind leg
+  (with the wind), base (90° from final, on the pattern's hand) and final (into the wind), the
+  legs entered at heights above ground (FLIGHT-REFERENCE.md §2: 1 000, 600 and 300 ft).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from . import layout as L
+from .jit import jit
+
+
+@jit()
+def fix_wind(h, winds, q):
+    """Fix the segment's wind cell at altitude h [m]; the table's level below it, or -inf.
+
+    A state on a level (within ``ON_BREAKPOINT``) belongs to the cell below, where it is going.
+    """
+    n = winds.shape[0]
+    q[L.Q_WIND_EAST_SLOPE] = 0.0
+    q[L.Q_WIND_NORTH_SLOPE] = 0.0
+    if n == 0:
+        q[L.Q_WIND_ALTITUDE] = 0.0
+        q[L.Q_WIND_EAST] = 0.0
+        q[L.Q_WIND_NORTH] = 0.0
+        return -np.inf
+    below = -1
+    for k in range(n):
+        if winds[k, L.W_ALTITUDE] < h - L.ON_BREAKPOINT:
+            below = k
+    if below < 0 or below == n - 1:
+        row = 0 if below < 0 else n - 1
+        q[L.Q_WIND_ALTITUDE] = winds[row, L.W_ALTITUDE]
+        q[L.Q_WIND_EAST] = winds[row, L.W_EAST]
+        q[L.Q_WIND_NORTH] = winds[row, L.W_NORTH]
+        return -np.inf if below < 0 else winds[row, L.W_ALTITUDE]
+    z0 = winds[below, L.W_ALTITUDE]
+    width = winds[below + 1, L.W_ALTITUDE] - z0
+    q[L.Q_WIND_ALTITUDE] = z0
+    q[L.Q_WIND_EAST] = winds[below, L.W_EAST]
+    q[L.Q_WIND_NORTH] = winds[below, L.W_NORTH]
+    q[L.Q_WIND_EAST_SLOPE] = (winds[below + 1, L.W_EAST] - winds[below, L.W_EAST]) / width
+    q[L.Q_WIND_NORTH_SLOPE] = (winds[below + 1, L.W_NORTH] - winds[below, L.W_NORTH]) / width
+    return z0
+
+
+@jit(inline=True)
+def _heading(q, angle):
+    q[L.Q_HEADING_EAST] = math.sin(angle)
+    q[L.Q_HEADING_NORTH] = math.cos(angle)
+
+
+@jit()
+def canopy_flying(qi, canopy_f, canopy_i, opened):
+    """Whether an open canopy has lift (it is steered)."""
+    for k in range(qi[L.QI_OPEN]):
+        c = opened[k]
+        if canopy_i[c, L.CI_FLIES] != 0 or canopy_f[c, L.CF_LIFT_AREA] != 0.0:
+            return True
+    return False
+
+
+@jit()
+def fix_command(h, jf, ji, m):
+    """Fix the segment's heading command at altitude h; the next pattern height below, or -inf."""
+    q, qi = m[0], m[1]
+    if not canopy_flying(qi, m[5], m[6], m[7]):
+        _heading(q, jf[L.JF_FREEFALL_HEADING])
+        qi[L.QI_COMMAND] = L.COMMAND_FIXED
+        return -np.inf
+    _heading(q, jf[L.JF_HEADING])
+    steering = ji[L.JI_STEERING]
+    q[L.Q_COMMAND_ANGLE] = 0.0
+    if steering == L.STEER_FIXED:
+        qi[L.QI_COMMAND] = L.COMMAND_FIXED
+        return -np.inf
+    if steering == L.STEER_INTO_WIND:
+        qi[L.QI_COMMAND] = L.COMMAND_WIND
+        return -np.inf
+    if steering == L.STEER_TARGET:
+        qi[L.QI_COMMAND] = L.COMMAND_TARGET
+        return -np.inf
+    ground = jf[L.JF_GROUND]
+    height = h - ground - L.ON_BREAKPOINT
+    qi[L.QI_COMMAND] = L.COMMAND_WIND
+    if height > jf[L.JF_DOWNWIND_HEIGHT]:
+        qi[L.QI_COMMAND] = L.COMMAND_TARGET
+        return ground + jf[L.JF_DOWNWIND_HEIGHT]
+    if height > jf[L.JF_BASE_HEIGHT]:
+        q[L.Q_COMMAND_ANGLE] = math.pi
+        return ground + jf[L.JF_BASE_HEIGHT]
+    if height > jf[L.JF_FINAL_HEIGHT]:
+        q[L.Q_COMMAND_ANGLE] = jf[L.JF_HAND] * 0.5 * math.pi
+        return ground + jf[L.JF_FINAL_HEIGHT]
+    return -np.inf
+
+
+@jit()
+def fix_flight(y, jf, ji, winds, m):
+    """Fix the segment's wind and heading command; the next level below (an ``EV_LEVEL``), or -inf."""
+    if m[1][L.QI_STATE] == L.VERTICAL_STATE:
+        return -np.inf
+    h = y[L.ALTITUDE]
+    level = fix_wind(h, winds, m[0])
+    leg = fix_command(h, jf, ji, m)
+    return leg if leg > level else level

@@ -1,0 +1,113 @@
+"""The horizontal side of a jump: the aircraft a jumper leaves, and how a lifting body is flown.
+
+Headings and directions are degrees true, clockwise from north. Positions are metres east and
+north in a local frame over a flat Earth (:mod:`skydyn.core.flight`).
+
+>>> Aircraft(airspeed=41.2, heading=270.0).velocity()[0]
+-41.2
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from ..checks import ParameterError, check_range
+from ..constants import FOOT
+
+__all__ = ["STEERING_MODES", "Aircraft", "Steering"]
+
+#: Ways of flying a canopy with lift (:class:`Steering`).
+STEERING_MODES = ("heading", "into_wind", "target", "pattern")
+
+
+@dataclass(frozen=True)
+class Aircraft:
+    """The jump aircraft at exit: its airspeed along the jump run.
+
+    The jumper leaves with the aircraft's velocity over the ground: its airspeed along
+    ``heading`` plus the wind at exit (FLIGHT-REFERENCE.md §1). That horizontal speed, decaying
+    in the relative wind, is the forward throw.
+
+    Parameters
+    ----------
+    airspeed : float
+        True airspeed at exit [m/s], in [0, 150]. Default 0: a jumper who leaves at rest in the
+        air (a balloon, a hovering helicopter), the paper's case. Jump planes exit at about
+        36–46 m/s (70–90 kt).
+    heading : float
+        Jump-run heading [deg true], in [0, 360]. Default 0 (north).
+    """
+
+    airspeed: float = 0.0
+    heading: float = 0.0
+
+    def __post_init__(self) -> None:
+        check_range("aircraft airspeed", self.airspeed, 0.0, 150.0, "m/s")
+        check_range("jump-run heading", self.heading, 0.0, 360.0, "deg")
+
+    def velocity(self) -> tuple[float, float]:
+        """(east, north) [m/s] of the aircraft's velocity through the air."""
+        heading = math.radians(self.heading)
+        return self.airspeed * math.sin(heading), self.airspeed * math.cos(heading)
+
+
+@dataclass(frozen=True)
+class Steering:
+    """How a canopy with lift is flown, and a lifting jumper's heading in freefall.
+
+    Parameters
+    ----------
+    mode : {"heading", "into_wind", "target", "pattern"}
+        ``"heading"``: hold ``heading``; ``"into_wind"``: face the wind at the canopy's height;
+        ``"target"``: fly toward the target (facing the wind over it); ``"pattern"``: toward
+        the target above ``downwind_height``, then a landing pattern's downwind leg (with the
+        wind), base and final (into the wind) legs, entered at ``downwind_height``,
+        ``base_height`` and ``final_height`` above ground. Default ``"pattern"``.
+    heading : float
+        The canopy's heading in ``"heading"`` mode, and where the air is calm [deg true].
+    freefall_heading : float, optional
+        The heading a jumper with lift (a wingsuit, a tracking suit) flies in freefall
+        [deg true]; default the jump run's.
+    bank : float
+        The largest bank angle turns are flown at [deg], in [0, 70]. Default 30°: a moderate
+        canopy turn (about 30°/s at 10 m/s airspeed).
+    downwind_height, base_height, final_height : float
+        Heights above ground where the pattern's legs start [m]; defaults 1 000, 600 and 300 ft
+        (the pattern commonly taught to students; FLIGHT-REFERENCE.md §2).
+    hand : {"left", "right"}
+        A left-hand pattern turns left onto base and final. Default ``"left"``.
+    """
+
+    mode: str = "pattern"
+    heading: float = 0.0
+    freefall_heading: float | None = None
+    bank: float = 30.0
+    downwind_height: float = 1000.0 * FOOT
+    base_height: float = 600.0 * FOOT
+    final_height: float = 300.0 * FOOT
+    hand: str = "left"
+
+    def __post_init__(self) -> None:
+        if self.mode not in STEERING_MODES:
+            raise ParameterError(f"steering = {self.mode!r} is not one of {', '.join(STEERING_MODES)}")
+        if self.hand not in ("left", "right"):
+            raise ParameterError(f"pattern hand = {self.hand!r} is not 'left' or 'right'")
+        check_range("canopy heading", self.heading, 0.0, 360.0, "deg")
+        if self.freefall_heading is not None:
+            check_range("freefall heading", self.freefall_heading, 0.0, 360.0, "deg")
+        check_range("bank", self.bank, 0.0, 70.0, "deg")
+        check_range("final_height", self.final_height, 0.0, 3000.0, "m")
+        check_range("base_height", self.base_height, self.final_height, 3000.0, "m")
+        check_range("downwind_height", self.downwind_height, self.base_height, 3000.0, "m")
+
+    @classmethod
+    def from_turn_rate(cls, turn_rate: float, airspeed: float, **options: object) -> Steering:
+        """Steering whose turns are flown at ``turn_rate`` [deg/s] at ``airspeed`` [m/s].
+
+        A coordinated turn at rate omega and airspeed V banks at tan(phi) = omega V / g.
+        """
+        check_range("turn rate", turn_rate, 0.0, 180.0, "deg/s")
+        check_range("airspeed", airspeed, 0.0, 150.0, "m/s", low_open=True)
+        bank = math.degrees(math.atan(math.radians(turn_rate) * airspeed / 9.80665))
+        return cls(bank=bank, **options)  # type: ignore[arg-type]
