@@ -52,7 +52,12 @@ def test_dos_line_ends_cr_cr_lf_are_read_like_unix_ones():
 
 
 @pytest.mark.parametrize(
-    "name", ["fs2-speed-with-sensors/BAD_CSV_FILE.CSV", "fs2-speed-with-sensors/EVENT.CSV", "fs2-speed-with-sensors/SENSOR.CSV"]
+    "name",
+    [
+        "fs2-speed-with-sensors/BAD_CSV_FILE.CSV",
+        "fs2-speed-with-sensors/EVENT.CSV",
+        "fs2-speed-with-sensors/SENSOR.CSV",
+    ],
 )
 def test_a_file_that_is_not_a_track_is_one_line_naming_file_and_line(name):
     with pytest.raises(ParameterError) as error:
@@ -61,7 +66,9 @@ def test_a_file_that_is_not_a_track_is_one_line_naming_file_and_line(name):
     assert "\n" not in message and message.startswith(f"{Path(name).name} line 1: ")
 
 
-FS1_HEAD = "time,lat,lon,hMSL,velN,velE,velD,hAcc,vAcc,sAcc,heading,cAcc,gpsFix,numSV\n,(deg),(deg),(m),,,,,,,,,,\n"
+FS1_HEAD = (
+    "time,lat,lon,hMSL,velN,velE,velD,hAcc,vAcc,sAcc,heading,cAcc,gpsFix,numSV\n,(deg),(deg),(m),,,,,,,,,,\n"
+)
 
 
 def test_warm_up_rows_without_a_fix_and_bad_rows_are_dropped_and_counted():
@@ -78,9 +85,14 @@ def test_warm_up_rows_without_a_fix_and_bad_rows_are_dropped_and_counted():
 
 
 def test_negative_milliseconds_in_a_first_fs2_timestamp():
-    assert parse_utc("2024-09-17T18:56:20.-002Z") == pytest.approx(parse_utc("2024-09-17T18:56:20.000Z") - 0.002)
+    assert parse_utc("2024-09-17T18:56:20.-002Z") == pytest.approx(
+        parse_utc("2024-09-17T18:56:20.000Z") - 0.002
+    )
     head = "$FLYS,1\n$COL,GNSS,time,lat,lon,hMSL,velN,velE,velD,hAcc,vAcc,sAcc,numSV\n$DATA\n"
-    rows = "$GNSS,2024-09-17T18:56:20.-002Z,41.4,-88.79,180,0,0,0,5,5,1,8\n$GNSS,2024-09-17T18:56:20.098Z,41.4,-88.79,180,0,0,0,5,5,1,8\n"
+    rows = (
+        "$GNSS,2024-09-17T18:56:20.-002Z,41.4,-88.79,180,0,0,0,5,5,1,8\n"
+        "$GNSS,2024-09-17T18:56:20.098Z,41.4,-88.79,180,0,0,0,5,5,1,8\n"
+    )
     track = track_from_text(head + rows)
     assert track.time[1] == pytest.approx(0.1, abs=1e-6) and track.start_utc.microsecond == 998000
 
@@ -94,7 +106,9 @@ def test_no_freefall_and_a_gap_over_the_freefall_are_clear_results():
 
 
 def test_enu_round_trip_and_a_known_distance():
-    lat, lon, h = geodetic_from_enu(np.array([1000.0, -250.0]), np.array([500.0, 3000.0]), np.array([4000.0, 0.0]), 37.8, -121.6, 10.0)
+    lat, lon, h = geodetic_from_enu(
+        np.array([1000.0, -250.0]), np.array([500.0, 3000.0]), np.array([4000.0, 0.0]), 37.8, -121.6, 10.0
+    )
     east, north, up = enu_from_geodetic(lat, lon, h, 37.8, -121.6, 10.0)
     assert np.allclose([east, north, up], [[1000.0, -250.0], [500.0, 3000.0], [4000.0, 0.0]], atol=1e-6)
     # one minute of latitude at 45 deg: the meridian radius a(1 - e^2)/(1 - e^2 sin^2 45)^1.5 times the angle

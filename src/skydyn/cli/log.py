@@ -30,14 +30,22 @@ def add_parser(subparsers: Any) -> None:
         epilog=EXAMPLES,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    parser.add_argument("words", nargs="+", metavar="[fit] LOG", help="the log, after 'fit' to write a scenario")
-    parser.add_argument("--mass", default="80", metavar="M", help="exit weight (units allowed; default 80 kg)")
+    parser.add_argument(
+        "words", nargs="+", metavar="[fit] LOG", help="the log, after 'fit' to write a scenario"
+    )
+    parser.add_argument(
+        "--mass", default="80", metavar="M", help="exit weight (units allowed; default 80 kg)"
+    )
     parser.add_argument(
         "--temperature-offset", default="0", metavar="DT", help="the day's offset from the 1976 standard [K]"
     )
-    parser.add_argument("--ground-elevation", metavar="H", help="the landing area's elevation above sea level")
+    parser.add_argument(
+        "--ground-elevation", metavar="H", help="the landing area's elevation above sea level"
+    )
     parser.add_argument("--json", action="store_true", help="print one JSON object (SI)")
-    parser.add_argument("--plot", metavar="FILE", help="plot altitude, speeds and the ground track (.png, .svg, .pdf)")
+    parser.add_argument(
+        "--plot", metavar="FILE", help="plot altitude, speeds and the ground track (.png, .svg, .pdf)"
+    )
     parser.add_argument("--out", metavar="FILE", help="with 'fit': the scenario file to write")
     add_units_option(parser)
     parser.set_defaults(run=run)
@@ -107,15 +115,24 @@ def summary_dict(analysis: LogAnalysis) -> dict[str, Any]:
     out["freefall_time"], out["canopy_time"] = e.freefall_time, e.canopy_time
     out["mass"] = analysis.mass
     out["drag_segments"] = [
-        {k: getattr(f, k) for k in ("start", "end", "top", "bottom", "drag_area", "uncertainty", "rms_residual")}
+        {
+            k: getattr(f, k)
+            for k in ("start", "end", "top", "bottom", "drag_area", "uncertainty", "rms_residual")
+        }
         for f in analysis.segments
     ]
     out["speed_score"] = s.score if analysis.is_speed_jump else None
     out["speed_score_valid"] = s.valid if analysis.is_speed_jump else None
     out["speed_score_notes"] = list(s.reasons) if analysis.is_speed_jump else []
-    out["wind"] = None if analysis.wind is None else {"east": analysis.wind.east, "north": analysis.wind.north}
+    out["wind"] = (
+        None if analysis.wind is None else {"east": analysis.wind.east, "north": analysis.wind.north}
+    )
     p = analysis.polar
-    out["canopy"] = None if p is None else {"airspeed": p.airspeed, "sink_rate": p.sink_rate, "glide_ratio": p.glide_ratio}
+    out["canopy"] = (
+        None
+        if p is None
+        else {"airspeed": p.airspeed, "sink_rate": p.sink_rate, "glide_ratio": p.glide_ratio}
+    )
     out["notes"] = list(e.notes)
     return out
 
@@ -139,7 +156,12 @@ def summary_text(analysis: LogAnalysis, units: str = "si") -> str:
         lines.append(f"\n  {'event':<20}{'time [s]':>10}  {'height AGL':>12}  {'vertical speed':>15}")
         rows = [
             ("exit", e.exit_time, e.exit_altitude, 0.0),
-            ("max vertical speed", e.max_vertical_speed_time, e.max_vertical_speed_altitude, e.max_vertical_speed),
+            (
+                "max vertical speed",
+                e.max_vertical_speed_time,
+                e.max_vertical_speed_altitude,
+                e.max_vertical_speed,
+            ),
             ("deployment", e.deploy_time, e.deploy_altitude, e.deploy_speed),
             ("canopy open", e.opening_time, e.opening_altitude, None),
             ("landing", e.landing_time, ground, None),
@@ -153,30 +175,38 @@ def summary_text(analysis: LogAnalysis, units: str = "si") -> str:
     if ground is not None:
         lines.append(f"  ground elevation {format_quantity(ground, 'length', units, 1)} above sea level")
     if analysis.segments:
-        lines.append(f"  drag areas for {format_quantity(analysis.mass, 'mass', units, 1)} (by segment of the freefall):")
+        lines.append(
+            f"  drag areas for {format_quantity(analysis.mass, 'mass', units, 1)}"
+            " (by segment of the freefall):"
+        )
         for f in analysis.segments:
             lines.append(
                 f"    {f.start - (e.exit_time or 0.0):5.1f}–{f.end - (e.exit_time or 0.0):5.1f} s, "
                 f"{height(f.top)} to {height(f.bottom)}: "
-                f"{format_quantity(f.drag_area, 'area', units, 4)} ± {format_quantity(f.uncertainty, 'area', units, 4)}"
+                f"{format_quantity(f.drag_area, 'area', units, 4)} ± "
+                f"{format_quantity(f.uncertainty, 'area', units, 4)}"
             )
         try:
             one = calibrated_drag_area(analysis)
-            lines.append(f"    one drag area for the whole freefall time: {format_quantity(one, 'area', units, 4)}")
+            lines.append(
+                f"    one drag area for the whole freefall time: {format_quantity(one, 'area', units, 4)}"
+            )
         except ValueError:
             pass
-    if analysis.is_speed_jump and analysis.score.score is not None:
-        s = analysis.score
+    s = analysis.score
+    if analysis.is_speed_jump and s.score is not None:
         verdict = "valid" if s.valid else "not valid"
+        error = "" if s.max_score_error is None else format_quantity(s.max_score_error, "speed", units, 2)
         lines.append(
-            f"  speed score {format_quantity(s.score, 'speed', units, 2)} ({s.score * 3.6:.2f} km/h), {verdict}"
-            f"; largest score error {s.max_score_error:.2f} m/s"
+            f"  speed score {format_quantity(s.score, 'speed', units, 2)} ({s.score * 3.6:.2f} km/h), "
+            f"{verdict}; largest score error {error}"
         )
         lines += [f"    {reason}" for reason in s.reasons]
     if analysis.wind is not None:
         w = analysis.wind
         lines.append(
-            f"  wind under canopy {format_quantity(w.speed, 'speed', units, 1)} from {w.direction:.0f}° ({w.turns} turn(s))"
+            f"  wind under canopy {format_quantity(w.speed, 'speed', units, 1)} from {w.direction:.0f}°"
+            f" ({w.turns} turn(s))"
         )
     if analysis.polar is not None:
         p = analysis.polar

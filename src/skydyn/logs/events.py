@@ -72,7 +72,9 @@ class JumpEvents:
         return self.landing_time - self.opening_time
 
 
-def local_slope(time: NDArray[np.float64], values: NDArray[np.float64], half_width: float) -> NDArray[np.float64]:
+def local_slope(
+    time: NDArray[np.float64], values: NDArray[np.float64], half_width: float
+) -> NDArray[np.float64]:
     """Slope of a least-squares line through the samples within ``half_width`` of each time.
 
     Parameters
@@ -123,8 +125,12 @@ def find_events(track: Track, ground_elevation: float | None = None) -> JumpEven
             max_vertical_speed_time=float(t[fastest]),
             max_vertical_speed_altitude=float(track.hMSL[fastest]),
             ground_elevation=ground,
-            notes=(gap or f"no freefall: no exit (a fall from {EXIT_SPEED:g} to {FREEFALL_SPEED:g} "
-                   "m/s within 5 s) in the log", *notes),
+            notes=(
+                gap
+                or f"no freefall: no exit (a fall from {EXIT_SPEED:g} to {FREEFALL_SPEED:g} "
+                "m/s within 5 s) in the log",
+                *notes,
+            ),
         )
     slope = local_slope(t, v, 0.5)
     exit_time = _extrapolated_exit(t, v, slope, exit_index)
@@ -168,7 +174,12 @@ def _exit_crossing(track: Track) -> int | None:
     t = track.time
     for start in starts:
         soon = (t >= t[start]) & (t <= t[start] + 5.0)
-        if start > 0 and t[start] - t[start - 1] < 1.0 and np.all(v[soon] >= EXIT_SPEED) and v[soon].max() >= FREEFALL_SPEED:
+        if (
+            start > 0
+            and t[start] - t[start - 1] < 1.0
+            and np.all(v[soon] >= EXIT_SPEED)
+            and v[soon].max() >= FREEFALL_SPEED
+        ):
             return int(start)
     return None
 
@@ -186,7 +197,9 @@ def _gap_note(track: Track) -> str | None:
     )
 
 
-def _extrapolated_exit(t: NDArray[np.float64], v: NDArray[np.float64], slope: NDArray[np.float64], i: int) -> float:
+def _extrapolated_exit(
+    t: NDArray[np.float64], v: NDArray[np.float64], slope: NDArray[np.float64], i: int
+) -> float:
     """Time of zero downward speed, back along the acceleration at the 9.8 m/s crossing [s]."""
     crossing = t[i - 1] + (EXIT_SPEED - v[i - 1]) * (t[i] - t[i - 1]) / (v[i] - v[i - 1])
     acceleration = slope[i] if np.isfinite(slope[i]) and 1.0 < slope[i] < 15.0 else 9.80665

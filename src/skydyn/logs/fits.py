@@ -23,6 +23,7 @@ Drag areas need the exit weight: only C_D A / m is in the log.
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -35,7 +36,7 @@ from ..models.atmosphere import Atmosphere, get_atmosphere
 from .events import JumpEvents, local_slope
 from .flysight import Track
 
-__all__ = ["DragFit", "drag_area_per_fix", "fit_drag_area", "fit_segments", "air_density"]
+__all__ = ["DragFit", "air_density", "drag_area_per_fix", "fit_drag_area", "fit_segments"]
 
 MIN_FIT_SPEED = 30.0
 """Fixes slower than this are left out of segment finding [m/s] (C_D A ∝ 1/v² is noisy there)."""
@@ -79,10 +80,16 @@ class DragFit:
         return float(np.sqrt(2.0 * self.mass * STANDARD_GRAVITY / (1.225 * self.drag_area)))
 
 
-def air_density(height: NDArray[np.float64], temperature_offset: float = 0.0, atmosphere: Atmosphere | None = None) -> NDArray[np.float64]:
+def air_density(
+    height: NDArray[np.float64], temperature_offset: float = 0.0, atmosphere: Atmosphere | None = None
+) -> NDArray[np.float64]:
     """Density at heights above sea level [kg/m^3]: skydyn's U.S. 1976 atmosphere, offset by
     ``temperature_offset`` [K], or the given ``atmosphere`` (a sounding, say)."""
-    air = atmosphere if atmosphere is not None else get_atmosphere("us1976", temperature_offset=temperature_offset)
+    air = (
+        atmosphere
+        if atmosphere is not None
+        else get_atmosphere("us1976", temperature_offset=temperature_offset)
+    )
     return np.asarray(air.density(np.clip(height, -500.0, 80000.0)), dtype=float)
 
 
@@ -118,7 +125,9 @@ def drag_area_per_fix(
     return np.where(v > 1.0, area, np.nan)
 
 
-def _integrate(time: NDArray[np.float64], rho: NDArray[np.float64], v0: float, k: float, g: float) -> NDArray[np.float64]:
+def _integrate(
+    time: NDArray[np.float64], rho: NDArray[np.float64], v0: float, k: float, g: float
+) -> NDArray[np.float64]:
     """Downward speed from v' = g − k ρ(t) v|v| by RK4 on the given times, ρ linear between them."""
     v = np.empty_like(time)
     v[0] = v0
@@ -196,7 +205,9 @@ def fit_drag_area(
     def residual(p: NDArray[np.float64]) -> NDArray[np.float64]:
         return (_integrate(t, rho, p[1], p[0] / (2.0 * mass), gravity) - v) / sigma
 
-    solution = least_squares(residual, [guess, v[0]], bounds=([1e-4, -50.0], [50.0, 400.0]), x_scale=[guess, 10.0])
+    solution = least_squares(
+        residual, [guess, v[0]], bounds=([1e-4, -50.0], [50.0, 400.0]), x_scale=[guess, 10.0]
+    )
     r = solution.fun
     dof = max(len(r) - 2, 1)
     chi2 = float(np.dot(r, r)) / dof
@@ -282,16 +293,21 @@ def fit_segments(
     check_range("max_segments", max_segments, 1, 8, "")
     if events.exit_time is None or events.deploy_time is None:
         return []
-    area = drag_area_per_fix(track, mass, temperature_offset=temperature_offset, atmosphere=atmosphere, gravity=gravity)
-    use = (track.time > events.exit_time) & (track.time < events.deploy_time - 0.5) & (track.velD >= MIN_FIT_SPEED)
+    area = drag_area_per_fix(
+        track, mass, temperature_offset=temperature_offset, atmosphere=atmosphere, gravity=gravity
+    )
+    use = (
+        (track.time > events.exit_time)
+        & (track.time < events.deploy_time - 0.5)
+        & (track.velD >= MIN_FIT_SPEED)
+    )
     use &= np.isfinite(area) & (area > 0)
     index = np.nonzero(use)[0]
     if len(index) < 8:
         return []
-    index = index[index >= index[0]]
     y = np.log(area[index])
     rate = track.rate
-    min_length = max(int(round(min_duration * rate)), 4)
+    min_length = max(round(min_duration * rate), 4)
     n = len(y)
     scores = []
     for count in range(1, max_segments + 1):
@@ -305,11 +321,17 @@ def fit_segments(
     cuts = min(scores, key=lambda item: item[0])[1]
     bounds = [0, *cuts, n]
     fits = []
-    for a, b in zip(bounds[:-1], bounds[1:], strict=True):
+    for a, b in itertools.pairwise(bounds):
         start, end = track.time[index[a]], track.time[index[b - 1]]
         fits.append(
             fit_drag_area(
-                track, mass, start, end, temperature_offset=temperature_offset, atmosphere=atmosphere, gravity=gravity
+                track,
+                mass,
+                start,
+                end,
+                temperature_offset=temperature_offset,
+                atmosphere=atmosphere,
+                gravity=gravity,
             )
         )
     return fits

@@ -63,8 +63,8 @@ def enu_from_geodetic(
     Examples
     --------
     >>> east, north, up = enu_from_geodetic(37.001, -121.0, 10.0, 37.0, -121.0, 0.0)
-    >>> round(float(north), 1), round(float(up), 2)
-    (110.9, 10.0)
+    >>> round(float(north), 2), round(float(up), 2)
+    (110.98, 10.0)
     """
     points = _ecef(lat, lon, height)
     origin = _ecef(lat0, lon0, height0).reshape((3,) + (1,) * (points.ndim - 1))

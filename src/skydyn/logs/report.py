@@ -87,7 +87,9 @@ def analyse_log(
     )
     wind, _ = estimate_wind(track, events)
     polar = canopy_polar(track, events, wind) if events.freefall else None
-    return LogAnalysis(track, events, speed_score(track, events), segments, wind, polar, mass, temperature_offset)
+    return LogAnalysis(
+        track, events, speed_score(track, events), segments, wind, polar, mass, temperature_offset
+    )
 
 
 def _fall_scenario(analysis: LogAnalysis, drag_area: float) -> Scenario:
@@ -114,7 +116,9 @@ def calibrated_drag_area(analysis: LogAnalysis) -> float:
     """
     e = analysis.events
     if e.freefall_time is None or e.deploy_altitude is None or e.exit_altitude is None:
-        raise ParameterError(f"{analysis.track.source}: no complete freefall (exit and deployment) in the log")
+        raise ParameterError(
+            f"{analysis.track.source}: no complete freefall (exit and deployment) in the log"
+        )
 
     def miss(drag_area: float) -> float:
         result = simulate(_fall_scenario(analysis, drag_area))
@@ -124,7 +128,8 @@ def calibrated_drag_area(analysis: LogAnalysis) -> float:
     low, high = 0.02, 3.0
     if miss(low) > 0 or miss(high) < 0:
         raise ParameterError(
-            f"freefall time = {e.freefall_time:.1f} s cannot be reproduced by one drag area in [{low}, {high}] m^2"
+            f"freefall time = {e.freefall_time:.1f} s cannot be reproduced by one drag area in "
+            f"[{low}, {high}] m^2"
         )
     return float(brentq(miss, low, high, xtol=1e-5))
 
@@ -133,7 +138,11 @@ def _canopy_area(analysis: LogAnalysis) -> float | None:
     polar, e = analysis.polar, analysis.events
     if polar is None or e.opening_altitude is None or e.ground_elevation is None or polar.sink_rate <= 0:
         return None
-    rho = float(air_density(np.array([0.5 * (e.opening_altitude + e.ground_elevation)]), analysis.temperature_offset)[0])
+    rho = float(
+        air_density(np.array([0.5 * (e.opening_altitude + e.ground_elevation)]), analysis.temperature_offset)[
+            0
+        ]
+    )
     return 2.0 * analysis.mass * STANDARD_GRAVITY / (rho * CANOPY_CD * polar.sink_rate**2)
 
 
@@ -144,10 +153,12 @@ def scenario_toml(analysis: LogAnalysis) -> str:
     assert e.exit_altitude is not None and e.ground_elevation is not None and e.deploy_altitude is not None
     lines = [
         f"# A jump fitted to the log {analysis.track.source} by 'skydyn log fit'.",
-        f"# Freefall {e.freefall_time:.1f} s from the exit to the deployment; exit weight {analysis.mass:g} kg",
+        f"# Freefall {e.freefall_time:.1f} s from the exit to the deployment; "
+        f"exit weight {analysis.mass:g} kg",
         "# (assumed: the log gives only drag area over mass).",
         "# Drag areas by segment of the freefall (skydyn's jumper has one; the one below",
-        "# reproduces the logged freefall time):",
+        "# reproduces the logged freefall time, so it deploys faster than the logged",
+        f"# {e.deploy_speed:.1f} m/s when the jumper slowed down to deploy):",
     ]
     for fit in analysis.segments:
         lines.append(

@@ -96,12 +96,16 @@ def speed_score(track: Track, events: JumpEvents) -> SpeedScore:
     if top > MAX_EXIT_HEIGHT:
         reasons.append(f"exit {top:.0f} m above the ground is over the maximum {MAX_EXIT_HEIGHT:.1f} m")
     if top - PERFORMANCE_WINDOW < BREAKOFF_HEIGHT:
-        reasons.append(f"exit {top:.0f} m is below {PERFORMANCE_WINDOW + BREAKOFF_HEIGHT:.0f} m: the window is short")
+        reasons.append(
+            f"exit {top:.0f} m is below {PERFORMANCE_WINDOW + BREAKOFF_HEIGHT:.0f} m: the window is short"
+        )
     t, h = track.time, track.hMSL - ground
     end = events.deploy_time if events.deploy_time is not None else t[-1]
     inside = (t >= events.exit_time) & (t <= end) & (h >= bottom)
     if np.count_nonzero(inside) < 2:
-        return SpeedScore(score=None, window_top=top, window_bottom=bottom, reasons=(*reasons, "no fixes in the window"))
+        return SpeedScore(
+            score=None, window_top=top, window_bottom=bottom, reasons=(*reasons, "no fixes in the window")
+        )
     last = float(t[inside][-1])
     if t[inside][-1] < t[-1]:  # the window ends where the height crosses its bottom
         k = int(np.nonzero(inside)[0][-1])
@@ -110,7 +114,9 @@ def speed_score(track: Track, events: JumpEvents) -> SpeedScore:
     starts = np.unique(np.concatenate((fixes, fixes - SCORING_TIME, [events.exit_time, last - SCORING_TIME])))
     starts = starts[(starts >= events.exit_time) & (starts + SCORING_TIME <= last + 1e-9)]
     if len(starts) == 0:
-        return SpeedScore(score=None, window_top=top, window_bottom=bottom, reasons=(*reasons, "window under 3 s"))
+        return SpeedScore(
+            score=None, window_top=top, window_bottom=bottom, reasons=(*reasons, "window under 3 s")
+        )
     speeds = (np.interp(starts, t, h) - np.interp(starts + SCORING_TIME, t, h)) / SCORING_TIME
     best = int(np.argmax(speeds))
     validation_top = bottom + VALIDATION_WINDOW
@@ -120,7 +126,9 @@ def speed_score(track: Track, events: JumpEvents) -> SpeedScore:
     gaps = np.diff(fixes).max(initial=0.0)
     valid = bool(len(error) and max_error < SCORE_ERROR_LIMIT and gaps < 1.0)
     if len(error) and max_error >= SCORE_ERROR_LIMIT:
-        reasons.append(f"score error {max_error:.2f} m/s in the validation window is over {SCORE_ERROR_LIMIT:g} m/s")
+        reasons.append(
+            f"score error {max_error:.2f} m/s in the validation window is over {SCORE_ERROR_LIMIT:g} m/s"
+        )
     if gaps >= 1.0:
         reasons.append(f"a {gaps:.1f} s gap in the performance window")
     return SpeedScore(

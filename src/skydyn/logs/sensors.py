@@ -103,7 +103,9 @@ def read_sensors(path: str | Path) -> Sensors:
         raise ParameterError(f"{path.name} line 1: {first!r} is not a FlySight 2 file; expected '$FLYS,1'")
     clock = _rows(lines, "$TIME,", 3, path.name)
     if len(clock) < 2:
-        raise ParameterError(f"{path.name} line 1: fewer than two $TIME rows; the sensor clock cannot be tied to UTC")
+        raise ParameterError(
+            f"{path.name} line 1: fewer than two $TIME rows; the sensor clock cannot be tied to UTC"
+        )
     utc = GPS_EPOCH + clock[:, 2] * 604800.0 + clock[:, 1]
     rate, offset = np.polyfit(clock[:, 0], utc, 1)
     residual = float(np.max(np.abs(offset + rate * clock[:, 0] - utc)))

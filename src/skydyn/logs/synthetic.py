@@ -29,7 +29,9 @@ __all__ = ["flysight_text", "write_flysight"]
 _START = _dt.datetime(2026, 6, 1, 12, 0, 0, tzinfo=_dt.UTC)
 
 
-def _gauss_markov(rng: np.random.Generator, n: int, dt: float, sigma: float, tau: float = 10.0) -> NDArray[np.float64]:
+def _gauss_markov(
+    rng: np.random.Generator, n: int, dt: float, sigma: float, tau: float = 10.0
+) -> NDArray[np.float64]:
     phi = np.exp(-dt / tau)
     drive = rng.normal(0.0, sigma * np.sqrt(1.0 - phi * phi), n)
     out = np.empty(n)
@@ -77,38 +79,72 @@ def flysight_text(
     """
     check_range("version", version, 1, 2, "")
     rate = (5.0 if version == 1 else 10.0) if rate is None else check_range("rate", rate, 1.0, 25.0, "Hz")
-    for name, value in (("speed_noise", speed_noise), ("height_noise", height_noise), ("position_noise", position_noise)):
+    for name, value in (
+        ("speed_noise", speed_noise),
+        ("height_noise", height_noise),
+        ("position_noise", position_noise),
+    ):
         check_range(name, value, 0.0, 100.0, "m/s" if name == "speed_noise" else "m")
     rng = np.random.default_rng(seed)
+    t = np.arange(-before, float(result.time[-1]) + after, 1.0 / rate)
+    columns = _samples(result, t, rng, rate, (speed_noise, height_noise, position_noise), ground_velocity)
+    lat, lon, _ = geodetic_from_enu(
+        columns["east"], columns["north"], np.zeros(len(t)), latitude, longitude, 0.0
+    )
+    columns.update(lat=lat, lon=lon)
+    stamps = [
+        (_START + _dt.timedelta(seconds=float(x + before))).strftime("%Y-%m-%dT%H:%M:%S.%f")[:-3] + "Z"
+        for x in t
+    ]
+    accuracy = f"{position_noise:.3f},{height_noise:.3f},{speed_noise:.3f}"
+    return _fs1_text(stamps, columns, accuracy) if version == 1 else _fs2_text(stamps, columns, accuracy)
+
+
+def _samples(
+    result: JumpResult,
+    t: NDArray[np.float64],
+    rng: np.random.Generator,
+    rate: float,
+    noise: tuple[float, float, float],
+    ground_velocity: tuple[float, float],
+) -> dict[str, NDArray[np.float64]]:
+    """Noisy height, velocity and east/north position at the fix times ``t`` (exit at 0)."""
+    speed_noise, height_noise, position_noise = noise
     end = float(result.time[-1])
-    t = np.arange(-before, end + after, 1.0 / rate)
     n = len(t)
-    height = np.interp(t, result.time, result.altitude)
     down = np.interp(t, result.time, result.speed)
     down[(t < 0.0) | (t > end)] = 0.0
     v_north = np.where(t <= end, ground_velocity[0], 0.0)
     v_east = np.where(t <= end, ground_velocity[1], 0.0)
-    north = np.cumsum(v_north) / rate
-    east = np.cumsum(v_east) / rate
-    north += _gauss_markov(rng, n, 1.0 / rate, position_noise)
-    east += _gauss_markov(rng, n, 1.0 / rate, position_noise)
-    height = height + _gauss_markov(rng, n, 1.0 / rate, height_noise)
-    lat, lon, _ = geodetic_from_enu(east, north, np.zeros(n), latitude, longitude, 0.0)
+    north = np.cumsum(v_north) / rate + _gauss_markov(rng, n, 1.0 / rate, position_noise)
+    east = np.cumsum(v_east) / rate + _gauss_markov(rng, n, 1.0 / rate, position_noise)
+    height = np.interp(t, result.time, result.altitude) + _gauss_markov(rng, n, 1.0 / rate, height_noise)
     velocity = np.stack([v_north, v_east, down]) + rng.normal(0.0, speed_noise, (3, n))
-    stamps = [(_START + _dt.timedelta(seconds=float(x + before))).strftime("%Y-%m-%dT%H:%M:%S.%f")[:-3] + "Z" for x in t]
-    accuracy = f"{position_noise:.3f},{height_noise:.3f},{speed_noise:.3f}"
-    if version == 1:
-        lines = [
-            "time,lat,lon,hMSL,velN,velE,velD,hAcc,vAcc,sAcc,heading,cAcc,gpsFix,numSV",
-            ",(deg),(deg),(m),(m/s),(m/s),(m/s),(m),(m),(m/s),(deg),(deg),,",
-        ]
-        for i in range(n):
-            heading = np.degrees(np.arctan2(velocity[1, i], velocity[0, i])) % 360.0
-            lines.append(
-                f"{stamps[i]},{lat[i]:.7f},{lon[i]:.7f},{height[i]:.3f},{velocity[0, i]:.2f},{velocity[1, i]:.2f},"
-                f"{velocity[2, i]:.2f},{accuracy},{heading:.5f},1.00000,3,12"
-            )
-        return "\r\n".join(lines) + "\r\n"
+    return {
+        "north": north,
+        "east": east,
+        "hMSL": height,
+        "velN": velocity[0],
+        "velE": velocity[1],
+        "velD": velocity[2],
+    }
+
+
+def _fs1_text(stamps: list[str], c: dict[str, NDArray[np.float64]], accuracy: str) -> str:
+    lines = [
+        "time,lat,lon,hMSL,velN,velE,velD,hAcc,vAcc,sAcc,heading,cAcc,gpsFix,numSV",
+        ",(deg),(deg),(m),(m/s),(m/s),(m/s),(m),(m),(m/s),(deg),(deg),,",
+    ]
+    heading = np.degrees(np.arctan2(c["velE"], c["velN"])) % 360.0
+    for i, stamp in enumerate(stamps):
+        lines.append(
+            f"{stamp},{c['lat'][i]:.7f},{c['lon'][i]:.7f},{c['hMSL'][i]:.3f},{c['velN'][i]:.2f},"
+            f"{c['velE'][i]:.2f},{c['velD'][i]:.2f},{accuracy},{heading[i]:.5f},1.00000,3,12"
+        )
+    return "\r\n".join(lines) + "\r\n"  # FlySight 1 writes DOS line ends
+
+
+def _fs2_text(stamps: list[str], c: dict[str, NDArray[np.float64]], accuracy: str) -> str:
     lines = [
         "$FLYS,1",
         "$VAR,FIRMWARE_VER,skydyn-synthetic",
@@ -116,10 +152,10 @@ def flysight_text(
         "$UNIT,GNSS,,deg,deg,m,m/s,m/s,m/s,m,m,m/s,",
         "$DATA",
     ]
-    for i in range(n):
+    for i, stamp in enumerate(stamps):
         lines.append(
-            f"$GNSS,{stamps[i]},{lat[i]:.7f},{lon[i]:.7f},{height[i]:.3f},{velocity[0, i]:.3f},"
-            f"{velocity[1, i]:.3f},{velocity[2, i]:.3f},{accuracy},12"
+            f"$GNSS,{stamp},{c['lat'][i]:.7f},{c['lon'][i]:.7f},{c['hMSL'][i]:.3f},{c['velN'][i]:.3f},"
+            f"{c['velE'][i]:.3f},{c['velD'][i]:.3f},{accuracy},12"
         )
     return "\n".join(lines) + "\n"
 

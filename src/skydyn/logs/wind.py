@@ -138,7 +138,15 @@ def estimate_wind(track: Track, events: JumpEvents) -> tuple[WindFit | None, lis
     for i, j in find_turns(track, events):
         cx, cy, radius, rms = circle_fit(track.velE[i:j], track.velN[i:j])
         fits.append(
-            WindFit(cx, cy, radius, rms, float(track.time[i]), float(track.time[j - 1]), float(np.mean(track.hMSL[i:j])))
+            WindFit(
+                cx,
+                cy,
+                radius,
+                rms,
+                float(track.time[i]),
+                float(track.time[j - 1]),
+                float(np.mean(track.hMSL[i:j])),
+            )
         )
     if not fits:
         return None, []
@@ -173,4 +181,10 @@ def canopy_polar(track: Track, events: JumpEvents, wind: WindFit | None = None) 
     north = track.velN[keep] - (wind.north if wind else 0.0)
     airspeed = float(np.median(np.hypot(east, north)))
     sink = float(np.median(track.velD[keep]))
-    return CanopyPolar(airspeed, sink, airspeed / sink if sink > 0 else float("nan"), int(np.count_nonzero(keep)), wind is not None)
+    return CanopyPolar(
+        airspeed,
+        sink,
+        airspeed / sink if sink > 0 else float("nan"),
+        int(np.count_nonzero(keep)),
+        wind is not None,
+    )

@@ -55,8 +55,12 @@ def figure_log(analysis: LogAnalysis, units: str = "si") -> Figure:
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
     axes[0, 0].legend(fontsize=8)
-    origin = np.argmin(np.abs(track.time - (events.landing_time if events.landing_time is not None else track.time[-1])))
-    east, north, _ = enu_from_geodetic(track.lat, track.lon, track.hMSL, float(track.lat[origin]), float(track.lon[origin]), ground)
+    origin = np.argmin(
+        np.abs(track.time - (events.landing_time if events.landing_time is not None else track.time[-1]))
+    )
+    east, north, _ = enu_from_geodetic(
+        track.lat, track.lon, track.hMSL, float(track.lat[origin]), float(track.lon[origin]), ground
+    )
     ax = axes[1, 1]
     ax.plot(convert_si(east, "length", units), convert_si(north, "length", units), lw=1.0)
     ax.plot([0.0], [0.0], "k+", ms=10, label="landing")
@@ -65,7 +69,9 @@ def figure_log(analysis: LogAnalysis, units: str = "si") -> Figure:
     ax.set_aspect("equal", adjustable="datalim")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
-    figure.suptitle(f"{track.source}: FlySight {track.version}, {track.rate:.0f} Hz, {track.start_utc:%Y-%m-%d %H:%M} UTC")
+    figure.suptitle(
+        f"{track.source}: FlySight {track.version}, {track.rate:.0f} Hz, {track.start_utc:%Y-%m-%d %H:%M} UTC"
+    )
     return figure
 
 
