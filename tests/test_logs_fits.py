@@ -15,6 +15,7 @@ import pytest
 from skydyn import Canopy, Jumper, Scenario, simulate
 from skydyn.checks import ParameterError
 from skydyn.logs import (
+    Track,
     drag_area_per_fix,
     find_events,
     fit_drag_area,
@@ -158,3 +159,29 @@ def test_fit_one_jump_then_predict_the_others(byron):
     assert np.all(np.abs(time) < 5.2)
     # the jump that never settled head-down is predicted 30 m/s too fast: the fit is the jumper's
     assert errors["2019-05-25-19-26-07"][0] > 25.0
+
+
+def test_any_observed_series_fits_like_a_log(simulated):
+    """The simulation's own series (time, height, speed every 0.05 s) as an observed table."""
+    s = simulated.summary
+    fall = simulated.time <= s.deploy_time
+    series = Track.from_series(simulated.time[fall], simulated.altitude[fall], simulated.speed[fall])
+    fit = fit_drag_area(series, TRUE_MASS, 2.0, s.deploy_time)
+    # the fit integrates the same equation by RK4 on the same 0.05 s steps; only the density,
+    # taken linear in time between steps, differs
+    assert fit.drag_area == pytest.approx(TRUE_DRAG_AREA, rel=1e-5)
+    assert fit.rms_residual < 1e-3
+    with pytest.raises(ParameterError, match=r"^series times must increase"):
+        Track.from_series([0.0, 0.0], [10.0, 9.0], [1.0, 2.0])
+
+
+def test_steady_reading_is_the_drag_area_once_the_fall_is_near_terminal(simulated):
+    track = track_from_text(flysight_text(simulated, speed_noise=0.0, height_noise=0.0, position_noise=0.0))
+    events = find_events(track)
+    steady = drag_area_per_fix(track, TRUE_MASS, steady=True)
+    late = (track.time > events.exit_time + 25) & (track.time < events.deploy_time - 1)
+    # near terminal speed in thickening air the jumper slows by about 0.15 m/s^2: the steady
+    # reading 2 m g/(rho v^2) is low by a/(g - a), a the simulated (downward) acceleration
+    a = np.interp(track.time[late] - 5.0, simulated.time, simulated.acceleration)
+    assert np.all(a < 0) and np.all(a > -0.25)
+    assert np.allclose(steady[late] / TRUE_DRAG_AREA - 1.0, a / (9.80665 - a), atol=0.002)

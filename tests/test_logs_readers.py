@@ -10,7 +10,7 @@ import pytest
 from skydyn.checks import ParameterError
 from skydyn.logs import find_events, read_sensors, read_track, speed_score, track_from_text
 from skydyn.logs.flysight import parse_utc
-from skydyn.logs.frames import enu_from_geodetic, geodetic_from_enu
+from skydyn.logs.frames import enu_from_geodetic, geodetic_from_enu, track_enu
 
 DATA = Path(__file__).parent / "data" / "flysight"
 
@@ -130,3 +130,17 @@ def test_sensor_clock_is_tied_to_gnss_time_and_the_opening_peak_follows_the_dece
     assert 0.0 <= time[peak] - events.deploy_time <= 6.0
     assert sensors.specific_force[peak] == pytest.approx(6.6, abs=0.1)  # the data README's 6.6 g
     assert events.deploy_speed == pytest.approx(55.8, abs=1.0)
+
+
+def test_positions_are_east_north_up_of_the_landing_point():
+    track = read_track(DATA / "fs2-speed-with-sensors/TRACK.CSV")
+    events = find_events(track)
+    east, north, up = track_enu(track, events)
+    at_landing = int(np.argmin(np.abs(track.time - events.landing_time)))
+    assert (east[at_landing], north[at_landing]) == (
+        pytest.approx(0.0, abs=1e-6),
+        pytest.approx(0.0, abs=1e-6),
+    )
+    assert up[at_landing] == pytest.approx(track.hMSL[at_landing] - events.ground_elevation, abs=0.01)
+    at_exit = int(np.argmin(np.abs(track.time - events.exit_time)))
+    assert 0.5e3 < np.hypot(east[at_exit], north[at_exit]) < 10e3  # the exit is a few km from the landing

@@ -117,3 +117,17 @@ def test_wind_and_airspeed_from_a_noisy_canopy_circle_and_the_trim_glide():
     assert polar.airspeed == pytest.approx(12.0, abs=0.2) and polar.glide_ratio == pytest.approx(
         2.4, abs=0.05
     )
+
+
+def test_the_one_full_canopy_turn_of_a_byron_jump_gives_its_wind():
+    track = read_track(DATA / "fs1-speed/ciurana-2019-05-25-16-35-32.CSV")
+    events = find_events(track)
+    wind, turns = estimate_wind(track, events)
+    assert len(turns) == 1 and wind is not None
+    # measured: 7.9 m/s from 276 deg, 11.1 m/s horizontal airspeed in a slow 40-s turn at 450 m;
+    # the ground velocities lie within 1.0 m/s rms of the circle (sAcc is under 0.5 m/s: the rest
+    # is the turn's changing bank and airspeed)
+    assert wind.speed == pytest.approx(7.9, abs=0.05) and wind.direction == pytest.approx(276.0, abs=1.0)
+    assert wind.airspeed == pytest.approx(11.1, abs=0.05) and wind.rms_residual < 1.05
+    polar = canopy_polar(track, events, wind)
+    assert polar is not None and polar.wind_corrected and 1.5 < polar.glide_ratio < 3.5

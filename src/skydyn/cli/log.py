@@ -7,6 +7,7 @@ import json
 from typing import Any
 
 from ..io.files import atomic_write
+from ..io.scenario_file import in_units
 from ..io.units import format_quantity, parse_quantity
 from ..logs.report import LogAnalysis, analyse_log, calibrated_drag_area, scenario_toml
 from .options import add_units_option
@@ -57,13 +58,18 @@ def run(args: argparse.Namespace) -> int:
     if len(words) != (2 if fit else 1):
         args.subparser.error("give one log, or 'fit' and one log")
     units = args.units or "si"
-    imperial = units == "imperial"
-    mass = parse_quantity("mass", args.mass + (" lb" if imperial and _bare(args.mass) else ""), "mass")
-    offset = parse_quantity("temperature_offset", args.temperature_offset, "temperature")
+    args.resolved_units = units  # errors are restated in the units the user reads
+    mass = parse_quantity("mass", in_units(args.mass, "mass", units), "mass")
+    offset = parse_quantity(
+        "temperature_offset",
+        in_units(args.temperature_offset, "temperature_difference", units),
+        "temperature_difference",
+    )
     ground = None
     if args.ground_elevation is not None:
-        text = args.ground_elevation + (" ft" if imperial and _bare(args.ground_elevation) else "")
-        ground = parse_quantity("ground_elevation", text, "length")
+        ground = parse_quantity(
+            "ground_elevation", in_units(args.ground_elevation, "length", units), "length"
+        )
     if args.plot:
         from ..plotting.jump import check_plot_path
 
@@ -88,14 +94,6 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def _bare(text: str) -> bool:
-    try:
-        float(text)
-    except ValueError:
-        return False
-    return True
-
-
 def summary_dict(analysis: LogAnalysis) -> dict[str, Any]:
     """The summary as plain JSON values, SI units, heights above mean sea level."""
     e, s = analysis.events, analysis.score
@@ -113,7 +111,7 @@ def summary_dict(analysis: LogAnalysis) -> dict[str, Any]:
     ):  # fmt: skip
         out[name] = getattr(e, name)
     out["freefall_time"], out["canopy_time"] = e.freefall_time, e.canopy_time
-    out["mass"] = analysis.mass
+    out["mass"], out["temperature_offset"] = analysis.mass, analysis.temperature_offset
     out["drag_segments"] = [
         {
             k: getattr(f, k)

@@ -100,6 +100,7 @@ def drag_area_per_fix(
     temperature_offset: float = 0.0,
     atmosphere: Atmosphere | None = None,
     gravity: float = STANDARD_GRAVITY,
+    steady: bool = False,
 ) -> NDArray[np.float64]:
     """C_D A = 2 m (g − a)/(ρ v²) at each fix [m^2] (NaN where v < 1 m/s or a is not known).
 
@@ -115,9 +116,11 @@ def drag_area_per_fix(
         Another atmosphere instead (a measured profile).
     gravity : float
         Gravitational acceleration [m/s^2].
+    steady : bool
+        Take the fall as steady (a = 0): C_D A = 2 m g/(ρ v²), the terminal-speed reading.
     """
     check_range("mass", mass, 0.0, 1000.0, "kg", low_open=True)
-    a = local_slope(track.time, track.velD, 0.5)
+    a = np.zeros_like(track.velD) if steady else local_slope(track.time, track.velD, 0.5)
     rho = air_density(track.hMSL, temperature_offset, atmosphere)
     v = track.velD
     with np.errstate(invalid="ignore", divide="ignore"):

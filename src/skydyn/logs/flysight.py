@@ -59,7 +59,7 @@ class Track:
     source : str
         The file read (or ``"<text>"``).
     version : int
-        FlySight 1 or 2.
+        FlySight 1 or 2 (0 for a series not read from a FlySight file).
     skipped_rows : int
         Data rows dropped: no 3-D fix, a wrong number of columns or a value that is not a number.
     """
@@ -97,6 +97,42 @@ class Track:
     def unix_time(self) -> NDArray[np.float64]:
         """Seconds since 1970-01-01 UTC of each fix [s]."""
         return self.start_utc.timestamp() + self.time
+
+    @classmethod
+    def from_series(
+        cls,
+        time: NDArray[np.float64],
+        height: NDArray[np.float64],
+        down_speed: NDArray[np.float64],
+        *,
+        speed_accuracy: float = 0.5,
+        height_accuracy: float = 2.0,
+        source: str = "<series>",
+    ) -> Track:
+        """A track from any observed vertical series (a published speed-height curve, an altimeter's
+        log): times [s], heights above sea level [m], downward speeds [m/s] and their accuracies
+        [m/s, m]; the position is left at 0°, 0° and the horizontal velocity at zero.
+
+        Raises
+        ------
+        skydyn.checks.ParameterError
+            For series of different lengths, fewer than two points or times that do not increase.
+        """
+        t, h, v = (np.asarray(x, dtype=float) for x in (time, height, down_speed))
+        if not (t.shape == h.shape == v.shape) or t.ndim != 1 or len(t) < 2:
+            raise ParameterError(
+                f"series = {len(t)} times, {len(h)} heights, {len(v)} speeds: give equal, 1-D lengths >= 2"
+            )
+        if np.any(np.diff(t) <= 0) or not np.all(np.isfinite(np.concatenate([t, h, v]))):
+            raise ParameterError("series times must increase and every value be finite")
+        zeros = np.zeros_like(t)
+        return cls(
+            time=t - t[0],
+            start_utc=_dt.datetime(1970, 1, 1, tzinfo=_dt.UTC) + _dt.timedelta(seconds=float(t[0])),
+            lat=zeros, lon=zeros.copy(), hMSL=h, velN=zeros.copy(), velE=zeros.copy(), velD=v,
+            hAcc=zeros + height_accuracy, vAcc=zeros + height_accuracy, sAcc=zeros + speed_accuracy,
+            numSV=zeros + 12.0, source=source, version=0,
+        )  # fmt: skip
 
     def select(self, keep: NDArray[np.bool_]) -> Track:
         """The fixes where ``keep`` is true, times still counted from the same start."""

@@ -13,7 +13,10 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-__all__ = ["WGS84_A", "WGS84_F", "enu_from_geodetic", "geodetic_from_enu"]
+from .events import JumpEvents
+from .flysight import Track
+
+__all__ = ["WGS84_A", "WGS84_F", "enu_from_geodetic", "geodetic_from_enu", "track_enu"]
 
 WGS84_A = 6378137.0
 """WGS-84 semi-major axis [m] (NIMA TR8350.2, Table 3.1)."""
@@ -95,3 +98,24 @@ def geodetic_from_enu(
     height = p / np.cos(lat) - n
     out = np.stack([np.degrees(lat), np.degrees(lon), height])
     return out.reshape((3, *local.shape[1:]))
+
+
+def track_enu(
+    track: Track, events: JumpEvents | None = None, target: tuple[float, float, float] | None = None
+) -> NDArray[np.float64]:
+    """East, north and up of every fix [m], shape (3, n), around a target (latitude [deg],
+    longitude [deg], height [m MSL]) or else the landing point (the fix at the landing, at the
+    ground's elevation; the last fix without a landing).
+    """
+    if target is None:
+        landing = (
+            events.landing_time if events is not None and events.landing_time is not None else track.time[-1]
+        )
+        i = int(np.argmin(np.abs(track.time - landing)))
+        ground = (
+            events.ground_elevation
+            if events is not None and events.ground_elevation is not None
+            else track.hMSL[i]
+        )
+        target = (float(track.lat[i]), float(track.lon[i]), float(ground))
+    return enu_from_geodetic(track.lat, track.lon, track.hMSL, *target)

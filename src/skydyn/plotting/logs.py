@@ -23,7 +23,7 @@ def figure_log(analysis: LogAnalysis, units: str = "si") -> Figure:
     ground track east and north of the landing point, with the events marked."""
     from matplotlib.figure import Figure
 
-    from ..logs.frames import enu_from_geodetic
+    from ..logs.frames import track_enu
 
     track, events = analysis.track, analysis.events
     if events.exit_time is not None:  # the jump, not the ride to altitude
@@ -55,12 +55,7 @@ def figure_log(analysis: LogAnalysis, units: str = "si") -> Figure:
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
     axes[0, 0].legend(fontsize=8)
-    origin = np.argmin(
-        np.abs(track.time - (events.landing_time if events.landing_time is not None else track.time[-1]))
-    )
-    east, north, _ = enu_from_geodetic(
-        track.lat, track.lon, track.hMSL, float(track.lat[origin]), float(track.lon[origin]), ground
-    )
+    east, north, _ = track_enu(track, events)
     ax = axes[1, 1]
     ax.plot(convert_si(east, "length", units), convert_si(north, "length", units), lw=1.0)
     ax.plot([0.0], [0.0], "k+", ms=10, label="landing")
