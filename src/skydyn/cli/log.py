@@ -4,13 +4,15 @@ from __future__ import annotations
 
 import argparse
 import json
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from ..io.files import atomic_write
 from ..io.scenario_file import in_units
 from ..io.units import format_quantity, parse_quantity
-from ..logs.report import LogAnalysis, analyse_log, calibrated_drag_area, scenario_toml
 from .options import add_units_option
+
+if TYPE_CHECKING:
+    from ..logs.report import LogAnalysis
 
 EXAMPLES = """examples:
   skydyn log 18-12-08.CSV                     the jump's events, drag areas and speed score
@@ -70,6 +72,8 @@ def run(args: argparse.Namespace) -> int:
         ground = parse_quantity(
             "ground_elevation", in_units(args.ground_elevation, "length", units), "length"
         )
+    from ..logs.report import analyse_log, scenario_toml
+
     if args.plot:
         from ..plotting.jump import check_plot_path
 
@@ -184,6 +188,8 @@ def summary_text(analysis: LogAnalysis, units: str = "si") -> str:
                 f"{format_quantity(f.drag_area, 'area', units, 4)} ± "
                 f"{format_quantity(f.uncertainty, 'area', units, 4)}"
             )
+        from ..logs.report import calibrated_drag_area
+
         try:
             one = calibrated_drag_area(analysis)
             lines.append(

@@ -28,7 +28,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.optimize import least_squares
 
 from ..checks import ParameterError, check_range
 from ..constants import STANDARD_GRAVITY
@@ -193,6 +192,8 @@ def fit_drag_area(
     skydyn.checks.ParameterError
         For a stretch with too few fixes.
     """
+    from scipy.optimize import least_squares  # lazily: importing skydyn stays light
+
     check_range("mass", mass, 0.0, 1000.0, "kg", low_open=True)
     inside = (track.time >= start) & (track.time <= end)
     if np.count_nonzero(inside) < 8 or end - start < 2.0:

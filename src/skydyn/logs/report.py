@@ -16,7 +16,6 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from scipy.optimize import brentq
 
 from ..checks import ParameterError, check_range
 from ..constants import STANDARD_GRAVITY
@@ -114,6 +113,8 @@ def calibrated_drag_area(analysis: LogAnalysis) -> float:
     skydyn.checks.ParameterError
         When the log has no complete freefall.
     """
+    from scipy.optimize import brentq  # lazily: importing skydyn stays light
+
     e = analysis.events
     if e.freefall_time is None or e.deploy_altitude is None or e.exit_altitude is None:
         raise ParameterError(
