@@ -131,3 +131,21 @@ def test_the_one_full_canopy_turn_of_a_byron_jump_gives_its_wind():
     assert wind.airspeed == pytest.approx(11.1, abs=0.05) and wind.rms_residual < 1.05
     polar = canopy_polar(track, events, wind)
     assert polar is not None and polar.wind_corrected and 1.5 < polar.glide_ratio < 3.5
+
+
+@pytest.mark.parametrize(("name", "expected", "valid"), SCORES)
+def test_the_height_score_agrees_with_the_mean_doppler_speed(name, expected, valid):
+    """SSScoring scores the mean of velD over 3 s; the rules, height lost over 3 s. The two are
+    independent measurements (Doppler velocity, and position) of one speed."""
+    track = read_track(DATA / name)
+    events = find_events(track)
+    score = speed_score(track, events)
+    height = track.hMSL - events.ground_elevation
+    inside = (
+        (track.time >= events.exit_time)
+        & (height >= score.window_bottom)
+        & (track.time <= events.deploy_time)
+    )
+    t, v = track.time[inside], track.velD[inside]
+    doppler = max(v[(t <= end) & (t >= end - 3.0)].mean() for end in t)
+    assert doppler == pytest.approx(score.score, rel=0.007)  # measured: 0.03-0.6 %

@@ -58,6 +58,16 @@ def figure_log(analysis: LogAnalysis, units: str = "si") -> Figure:
     east, north, _ = track_enu(track, events)
     ax = axes[1, 1]
     ax.plot(convert_si(east, "length", units), convert_si(north, "length", units), lw=1.0)
+    for name, at, color in marks[:2]:
+        if at is not None:
+            i = int(np.argmin(np.abs(track.time - at)))
+            ax.plot(
+                convert_si(east[i], "length", units),
+                convert_si(north[i], "length", units),
+                "o",
+                color=color,
+                label=name,
+            )
     ax.plot([0.0], [0.0], "k+", ms=10, label="landing")
     ax.set_xlabel(f"east [{length}]")
     ax.set_ylabel(f"north [{length}]")
