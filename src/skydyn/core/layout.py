@@ -70,7 +70,20 @@ CF_TRIGGER_B = 3  # the AAD's speed [m/s]
 CF_INFLATION_A = 4  # tau [s], or the logistic midpoint [s]
 CF_INFLATION_B = 5  # the logistic rate [1/s]
 CF_INFLATION_START = 6  # the logistic sigmoid at line stretch [-]
-N_CF = 7
+# A staged filling law (INFLATION_STAGED, skydyn.models.filling): its numbers, then the times the
+# phase loop sets at line stretch and at disreef from the speed and density there.
+CF_FILL_DISTANCE = 7  # first stage's filling distance n D0 [m]: t1 = n D0 / v at line stretch
+CF_FILL_EXPONENT = 8  # first stage's growth exponent j [-]: f = r (s / t1)^j
+CF_REEFED_FRACTION = 9  # drag fraction r held after the first stage [-]; 1: unreefed
+CF_HOLD_DISTANCE = 10  # reefed stage's length as a distance [m] (slider descent): hold = d / v
+CF_DISREEF_AT = 11  # earliest disreef [s after line stretch] (a reefing cutter's delay)
+CF_DISREEF_DISTANCE = 12  # second stage's filling distance [m]: t2 = d / v at disreef
+CF_DISREEF_EXPONENT = 13  # second stage's growth exponent [-]
+CF_DENSITY_EXPONENT = 14  # k: each filling time times (rho_sea_level / rho)^k
+CF_FILL_TIME = 15  # t1 [s], set at line stretch
+CF_DISREEF_START = 16  # disreef [s after line stretch], set at line stretch
+CF_DISREEF_TIME = 17  # t2 [s], set at disreef
+N_CF = 18
 
 CI_TRIGGER = 0  # TRIGGER_*
 CI_INFLATION = 1  # INFLATION_*
@@ -126,6 +139,10 @@ PYTHON_MODEL = 99
 INFLATION_EXPONENTIAL = 0
 INFLATION_INSTANT = 1
 INFLATION_LOGISTIC = 2
+INFLATION_STAGED = 3  # filling time from the speed at line stretch, reefed stages (CF_FILL_* ...)
+
+#: Sea-level density [kg/m^3] a staged law's filling times are referred to (CF_DENSITY_EXPONENT).
+FILL_REFERENCE_DENSITY = 1.225
 
 # --- results --------------------------------------------------------------------------------------
 #: Float columns of the kernel's output, in the order of :class:`skydyn.results.Summary` (less its

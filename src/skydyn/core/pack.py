@@ -275,6 +275,9 @@ def _pack_canopies(
         trigger_kind, row[L.CF_TRIGGER_A], row[L.CF_TRIGGER_B] = trigger_model(canopy.trigger)
         inflation_kind, *numbers = inflation_model(canopy.inflation)
         row[L.CF_INFLATION_A], row[L.CF_INFLATION_B], row[L.CF_INFLATION_START] = numbers
+        stages = getattr(canopy.inflation, "core_stages", None)  # a staged law's CF_FILL_* columns
+        if stages is not None:
+            row[L.CF_FILL_DISTANCE : L.CF_DENSITY_EXPONENT + 1] = stages()
         canopy_i[c, L.CI_TRIGGER] = trigger_kind
         canopy_i[c, L.CI_INFLATION] = inflation_kind
         canopy_i[c, L.CI_RELEASES] = names.index(canopy.releases) if canopy.releases is not None else -1

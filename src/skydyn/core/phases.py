@@ -14,6 +14,7 @@ import numpy as np
 
 from . import layout as L
 from .air import layer_coordinate, row_interval
+from .drag import next_stage_end, start_stages
 from .jit import jit
 from .triggers import trigger_value
 
@@ -81,7 +82,8 @@ def record_hit(hits, book, kind, c, t, y):
 @jit()
 def deploy_due(t, y, acc, book, pending, ready, m, hits, deploys):
     """Deploy, at a segment's start, the canopy whose trigger ended the last segment, then every
-    pending canopy whose trigger is at or past zero (a canopy released meanwhile is skipped)."""
+    pending canopy whose trigger is at or past zero (a canopy released meanwhile is skipped); fix
+    the filling times of the staged canopies that stretch or disreef now."""
     canopy_f, canopy_i = m[5], m[6]
     for phase in range(2):
         n_ready = 0
@@ -103,6 +105,7 @@ def deploy_due(t, y, acc, book, pending, ready, m, hits, deploys):
                     still_pending = True
             if still_pending:
                 deploy(c, t, y, acc, book, pending, m, hits, deploys)
+    start_stages(t, y, m)  # staged canopies whose lines stretch or that disreef now
 
 
 @jit()
@@ -183,11 +186,12 @@ def plan_events(next_layer, mach_now, book, pending, ev, m):
 
 @jit()
 def segment_end_time(t, t_max, m):
-    """The segment's end unless an event comes first: the time limit or the next line stretch."""
+    """The segment's end unless an event comes first: the time limit, the next line stretch or a
+    staged canopy's next kink."""
     qi, opened, stretch = m[1], m[7], m[8]
     t_end = t_max
     for k in range(qi[L.QI_OPEN]):
         c = opened[k]
         if stretch[c] > t and stretch[c] < t_end:
             t_end = stretch[c]
-    return t_end
+    return next_stage_end(t, t_end, m)
