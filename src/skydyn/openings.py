@@ -11,8 +11,8 @@ included, :func:`openings` reports
 * the peak load factor of the whole system (jumper and every open canopy) from its line stretch
   to the next deployment or the landing;
 * the filling time (line stretch to full; to 95 % for the laws that only approach it), the
-  opening-shock factor (the peak force over the full canopy's drag at the line-stretch dynamic
-  pressure, Knacke's C_x X1), Knacke/Pflanz's estimate of the peak force
+  opening-shock factor (the peak force while it fills over the full canopy's drag at the
+  line-stretch dynamic pressure, Knacke's C_x X1), Knacke/Pflanz's estimate of the peak force
   (:mod:`skydyn.models.opening_force`) and the snatch at line stretch
   (:mod:`skydyn.models.snatch`).
 
@@ -73,7 +73,8 @@ class Opening:
     filling_time: float = math.nan
     """Line stretch to full inflation [s] (to 95 % for the exponential and logistic laws)."""
     opening_shock_factor: float = math.nan
-    """Peak force over the full canopy's drag at the line-stretch dynamic pressure [-]."""
+    """The peak force while the canopy fills (line stretch to the filling time) over the full
+    canopy's drag at the line-stretch dynamic pressure [-] (Knacke's C_x X1)."""
     pflanz_force: float = math.nan
     """Knacke/Pflanz's peak opening force C_x X1 q C_D S0 for this filling time [N]."""
     snatch_force: float = math.nan
@@ -222,6 +223,8 @@ def openings(result: JumpResult, *, added_mass: bool = False, porosity: float = 
         load_time, peak_load = _peak(time[load_window], load[load_window])
         speed = float(air_speed(result)[start])
         t_fill = _filling_time(law, times)
+        filled = int(np.searchsorted(time[window], stretch + t_fill, side="right")) + 1 if t_fill >= 0 else 1
+        opening_force = _peak(time[window][:filled], force[:filled])[1]
         kind = law.name.split()[0] if isinstance(law, StagedInflation) else None
         found.append(
             Opening(
@@ -234,7 +237,7 @@ def openings(result: JumpResult, *, added_mass: bool = False, porosity: float = 
                 peak_load_factor=peak_load,
                 peak_load_factor_time=load_time,
                 filling_time=t_fill,
-                opening_shock_factor=peak_force / (float(pressure[start]) * canopy.drag_area)
+                opening_shock_factor=opening_force / (float(pressure[start]) * canopy.drag_area)
                 if pressure[start] > 0.0
                 else math.nan,
                 pflanz_force=_pflanz(result, canopy, stretch, t_fill),

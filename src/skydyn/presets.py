@@ -20,6 +20,10 @@ MPH = 0.44704  # m/s, exact (1959 international yard)
 POUND = 0.45359237  # kg, exact (1959 international pound)
 FOOT = 0.3048  # m, exact
 PAPER = "Kosaido, Saptaji & Wibowo (2026), Table 1"
+RAM_AIR = (
+    "slider-reefed opening after Potvin, Peek & Brocato (2001), stage constants estimates "
+    "(skydyn.models.filling_types.SLIDER); Cd 1.5 as the fun jump's"
+)
 
 
 @dataclass(frozen=True)
@@ -90,15 +94,33 @@ CANOPIES = MappingProxyType(
                 canopy_area=33.0,
                 canopy_cd=1.5,
             ),
+            *(
+                _preset(
+                    f"{kind}-{size}",
+                    f"{size} ft^2 {kind} ram-air main, Cd 1.5, slider-reefed filling-time opening",
+                    f"{RAM_AIR}; {size} ft^2: {why}",
+                    canopy_area=size * FOOT**2,
+                    canopy_cd=1.5,
+                    inflation="filling",
+                    canopy_type="ram-air",
+                )
+                for kind, size, why in (
+                    ("sport", 120, "a small sport main"),
+                    ("sport", 190, "the fun jump's main (1.0 lb/ft^2 at 190 lb)"),
+                    ("student", 260, "a student main, large for a light wing loading"),
+                )
+            ),
             _preset(
                 "t10",
-                "T-10 military round canopy, 35 ft nominal diameter (89.4 m^2), Cd 0.50",
+                "T-10 military round canopy, 35 ft nominal diameter (89.4 m^2), Cd 0.50, extended skirt",
                 "US Army T-10 data: 35 ft nominal diameter, 22-24 ft/s descent, up to 360 lb; Cd 0.50 on the "
-                "nominal area gives 23 ft/s (7.0 m/s) for a 300 lb (136 kg) load at sea level",
+                "nominal area gives 23 ft/s (7.0 m/s) for a 300 lb (136 kg) load at sea level; a 10 % "
+                "extended skirt: fill constant 12 and growth exponent 2 (skydyn.models.filling_types)",
                 canopy_area=math.pi / 4 * (35 * FOOT) ** 2,
                 canopy_cd=0.50,
                 line_stretch=1.0,
-                tau=1.2,
+                inflation="filling",
+                canopy_type="extended-skirt",
             ),
         )
     }
@@ -138,6 +160,47 @@ JUMPS = MappingProxyType(
                 deploy_altitude=3000 * FOOT,
                 canopy_area=190 * FOOT**2,
                 canopy_cd=1.5,
+                atmosphere="us1976",
+                gravity="9.80665",
+            ),
+            _preset(
+                "sport-jump",
+                "the fun jump on a 190 ft^2 ram-air main and a 176 ft^2 reserve, both with filling-time "
+                "openings, the reserve fired by an AAD",
+                f"as fun-jump; {RAM_AIR}; 176 ft^2: a common reserve size; reserve stages: estimates "
+                "(skydyn.models.filling_types.RESERVE_SLIDER)",
+                **JUMPERS["belly"].values,
+                exit_altitude=13500 * FOOT,
+                deploy_altitude=3000 * FOOT,
+                canopy_area=190 * FOOT**2,
+                canopy_cd=1.5,
+                inflation="filling",
+                canopy_type="ram-air",
+                reserve_area=176 * FOOT**2,
+                reserve_inflation="filling",
+                atmosphere="us1976",
+                gravity="9.80665",
+            ),
+            _preset(
+                "tandem",
+                "a tandem pair: 210 kg, a 1.0 m^2 drogue at 3 s, a 365 ft^2 main opened at 4 500 ft, "
+                "all filling-time openings",
+                "USPA Basic Safety Requirements (4 500 ft tandem minimum opening); the pair's 160 mph "
+                "without the drogue and 210 kg are estimates; the drogue (C_D 0.8 on 1.0 m^2, a "
+                "hemispherical canopy: skydyn.models.filling_types) brings it to about 110 mph; "
+                f"{RAM_AIR}",
+                mass=210.0,
+                terminal_speed=160 * MPH,
+                exit_altitude=13500 * FOOT,
+                deploy_altitude=4500 * FOOT,
+                canopy_area=365 * FOOT**2,
+                canopy_cd=1.5,
+                inflation="filling",
+                canopy_type="ram-air",
+                drogue_area=1.0,
+                drogue_cd=0.8,
+                drogue_deploy_time=3.0,
+                drogue_inflation="filling",
                 atmosphere="us1976",
                 gravity="9.80665",
             ),

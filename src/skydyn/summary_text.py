@@ -139,7 +139,8 @@ def summary_text(
 
 
 def _opening_lines(result: JumpResult, system: str) -> list[str]:
-    """Each opening's load: line-stretch speed and dynamic pressure, peak force, peak load factor."""
+    """Each opening's load: line-stretch speed and dynamic pressure, peak force, peak load factor,
+    filling time, opening-shock factor, snatch and Knacke/Pflanz's force."""
     imperial = system != "si"
     lines = []
     for opening in result.openings():
@@ -152,6 +153,14 @@ def _opening_lines(result: JumpResult, system: str) -> list[str]:
         lines.append(
             f"    peak force {pull} at {opening.peak_force_time:.2f} s, "
             f"peak load {opening.peak_load_factor:.2f} g (drag over weight)"
+        )
+        snatch, pflanz = opening.snatch_force, opening.pflanz_force
+        lines.append(
+            f"    fills in {opening.filling_time:.2f} s, shock factor {opening.opening_shock_factor:.3f}, "
+            f"snatch {snatch / POUND_FORCE:.0f} lbf, Knacke/Pflanz {pflanz / POUND_FORCE:.0f} lbf"
+            if imperial
+            else f"    fills in {opening.filling_time:.2f} s, shock factor {opening.opening_shock_factor:.3f}, "
+            f"snatch {snatch:.0f} N, Knacke/Pflanz {pflanz:.0f} N"
         )
     return lines
 

@@ -115,8 +115,9 @@ def stretch_speed(y):
 
 @jit()
 def _filling_time(distance, canopy_f, c, y, m):
-    """A stage's filling time [s]: its distance over the speed, times (rho_0 / rho)^k."""
-    t_fill = distance / stretch_speed(y)
+    """A stage's filling time [s]: its distance over the speed (at least ``FILL_MIN_SPEED``), times
+    (rho_0 / rho)^k."""
+    t_fill = distance / max(stretch_speed(y), L.FILL_MIN_SPEED)
     k = canopy_f[c, L.CF_DENSITY_EXPONENT]
     if k != 0.0:
         rho = density_at(m[0], m[1], m[2], y[L.ALTITUDE])

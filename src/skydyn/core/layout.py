@@ -143,6 +143,8 @@ INFLATION_STAGED = 3  # filling time from the speed at line stretch, reefed stag
 
 #: Sea-level density [kg/m^3] a staged law's filling times are referred to (CF_DENSITY_EXPONENT).
 FILL_REFERENCE_DENSITY = 1.225
+#: Slowest speed [m/s] a filling time is computed from (a canopy stretched at rest still fills).
+FILL_MIN_SPEED = 1.0
 
 # --- results --------------------------------------------------------------------------------------
 #: Float columns of the kernel's output, in the order of :class:`skydyn.results.Summary` (less its

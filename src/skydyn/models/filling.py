@@ -35,6 +35,7 @@ __all__ = [
     "StagedInflation",
     "canopy_type",
     "filling_inflation",
+    "filling_law",
     "nominal_diameter",
     "reefed_inflation",
     "slider_inflation",
@@ -113,10 +114,11 @@ class StagedInflation:
         return self.reefed_fraction < 1.0
 
     def filling_time(self, distance: float, speed: float, density: float = L.FILL_REFERENCE_DENSITY) -> float:
-        """A stage's filling time ``distance / speed * (1.225 / density)^k`` [s]."""
-        check_range("speed", speed, 0.0, 2000.0, "m/s", low_open=True)
+        """A stage's filling time ``distance / speed * (1.225 / density)^k`` [s] (speeds below
+        1 m/s count as 1 m/s, as in the core)."""
+        check_range("speed", speed, 0.0, 2000.0, "m/s")
         factor = (L.FILL_REFERENCE_DENSITY / density) ** self.density_exponent if self.density_exponent else 1.0
-        return distance / speed * factor
+        return distance / max(speed, L.FILL_MIN_SPEED) * factor
 
     def stage_times(
         self,
@@ -262,3 +264,18 @@ def reefed_inflation(
         shock_coefficient=spec.shock_coefficient,
         name=f"{kind} reefed",
     )
+
+
+def filling_law(
+    kind: str,
+    area: float,
+    fill_factor: float = 1.0,
+    reefed_fraction: float | None = None,
+    disreef_time: float = 2.0,
+) -> StagedInflation:
+    """The filling law of a canopy of type ``kind`` and area ``area`` [m^2]: slider-reefed for a
+    ram-air type, reefed to ``reefed_fraction`` until ``disreef_time`` [s] when one is given,
+    unreefed otherwise."""
+    if reefed_fraction is not None and canopy_type(kind).slider is None:
+        return reefed_inflation(kind, area, reefed_fraction, disreef_time, fill_factor)
+    return filling_inflation(kind, area, fill_factor)

@@ -10,6 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field, fields
 from typing import Any
 
+from ..models.filling_types import CANOPY_TYPES
 from ..models.gravity import MEAN_EARTH_RADIUS, STANDARD_GRAVITY
 
 __all__ = [
@@ -46,6 +47,8 @@ TOTAL_MALFUNCTION_DRAG_AREA = 0.4
 #: is a low-speed one that still calls for a cutaway, 40 % leaving 9.0 m/s, above the 7.5 m/s of a
 #: survivable canopy landing (:class:`skydyn.outcomes.Limits`).
 MALFUNCTION_DRAG_FRACTION = {"total": None, "streamer": 0.10, "partial": 0.40}
+
+_TYPES = tuple(CANOPY_TYPES)
 
 #: Old names still read, with a warning: old name -> field.
 DEPRECATED = {"exit_speed": "vertical_exit_speed"}
@@ -146,7 +149,11 @@ class JumpFields:
     inflation: str = field(
         default="exponential",
         metadata=_spec(
-            "canopy", "inflation", None, "inflation model", choices=("exponential", "instant", "logistic")
+            "canopy",
+            "inflation",
+            None,
+            "inflation model; filling: t_f = n D0 / v by canopy_type (Knacke)",
+            choices=("exponential", "instant", "logistic", "filling"),
         ),
     )
     tau: float = field(
@@ -163,6 +170,21 @@ class JumpFields:
     )
     logistic_rate: float = field(
         default=5.0, metadata=_spec("canopy", "logistic_rate", "frequency", "logistic inflation rate [1/s]")
+    )
+    canopy_type: str = field(
+        default="ram-air",
+        metadata=_spec("canopy", "type", None, "canopy type for inflation = filling", choices=_TYPES),
+    )
+    fill_factor: float = field(
+        default=1.0,
+        metadata=_spec("canopy", "fill_factor", "dimensionless", "scales every filling law's fill constants"),
+    )
+    reefed_fraction: float | None = field(
+        default=None,
+        metadata=_spec("canopy", "reefed_fraction", "dimensionless", "a round main's reefed drag fraction"),
+    )
+    disreef_time: float = field(
+        default=2.0, metadata=_spec("canopy", "disreef_time", "time", "disreef after line stretch [s]")
     )
     canopy_max_speed: float | None = field(
         default=None,
@@ -217,6 +239,10 @@ class JumpFields:
     drogue_tau: float = field(
         default=0.3, metadata=_spec("drogue", "tau", "time", "drogue inflation time constant [s]")
     )
+    drogue_inflation: str = field(
+        default="exponential",
+        metadata=_spec("drogue", "inflation", None, "drogue inflation", choices=("exponential", "filling")),
+    )
     release_drogue: bool = field(
         default=True, metadata=_spec("drogue", "release", None, "release the drogue when the main deploys")
     )
@@ -247,6 +273,10 @@ class JumpFields:
     )
     reserve_line_stretch: float = field(
         default=0.3, metadata=_spec("reserve", "line_stretch", "time", "reserve line-stretch delay [s]")
+    )
+    reserve_inflation: str = field(
+        default="exponential",
+        metadata=_spec("reserve", "inflation", None, "reserve inflation", choices=("exponential", "filling")),
     )
     # The air and gravity
     atmosphere: str = field(

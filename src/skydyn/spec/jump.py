@@ -14,6 +14,7 @@ from ..checks import ParameterError, check_range
 from ..models.aerodynamics import HUMAN_FREEFALL
 from ..models.atmosphere import ConstantDensity, TabulatedAtmosphere, get_atmosphere
 from ..models.bodies import Canopy, Jumper
+from ..models.filling import filling_law
 from ..models.gravity import MEAN_EARTH_RADIUS, STANDARD_GRAVITY, InverseSquareGravity, get_gravity
 from ..models.inflation import ExponentialInflation, InflationLaw, InstantInflation, LogisticInflation
 from ..models.triggers import AadTrigger, AltitudeTrigger, SpeedTrigger, TimeTrigger, Trigger
@@ -128,6 +129,9 @@ class JumpSpec(JumpFields):
         return self.canopy_area
 
     def _inflation(self) -> InflationLaw:
+        if self.inflation == "filling":
+            area, fraction = self.main_canopy_area(), self.reefed_fraction
+            return filling_law(self.canopy_type, area, self.fill_factor, fraction, self.disreef_time)
         if self.inflation == "instant":
             return InstantInflation()
         if self.inflation == "logistic":
@@ -204,7 +208,9 @@ class JumpSpec(JumpFields):
                     name="drogue",
                     trigger=self._drogue_trigger(),
                     line_stretch_time=self.drogue_line_stretch,
-                    inflation=ExponentialInflation(self.drogue_tau),
+                    inflation=filling_law("hemispherical", self.drogue_area, self.fill_factor)
+                    if self.drogue_inflation == "filling"
+                    else ExponentialInflation(self.drogue_tau),
                 )
             )
         if self.canopy:
@@ -232,6 +238,9 @@ class JumpSpec(JumpFields):
                     name="reserve",
                     trigger=reserve,
                     line_stretch_time=self.reserve_line_stretch,
+                    inflation=filling_law("ram-air-reserve", self.reserve_area, self.fill_factor)
+                    if self.reserve_inflation == "filling"
+                    else ExponentialInflation(),
                     releases="main" if self.cuts_away() else None,
                 )
             )

@@ -23,6 +23,9 @@ _MAIN = (
     "tau",
     "logistic_midpoint",
     "logistic_rate",
+    "canopy_type",
+    "reefed_fraction",
+    "disreef_time",
     "canopy_max_speed",
     "main_malfunction",
     "malfunction_drag_fraction",
@@ -36,9 +39,17 @@ _DROGUE = (
     "drogue_deploy_speed",
     "drogue_line_stretch",
     "drogue_tau",
+    "drogue_inflation",
     "release_drogue",
 )
-_RESERVE = ("reserve_cd", "aad_altitude", "aad_speed", "reserve_line_stretch", "cutaway_altitude")
+_RESERVE = (
+    "reserve_cd",
+    "aad_altitude",
+    "aad_speed",
+    "reserve_line_stretch",
+    "reserve_inflation",
+    "cutaway_altitude",
+)
 
 
 def _without(name: str) -> str:
@@ -70,6 +81,12 @@ _UNUSED: tuple[tuple[tuple[str, ...], Any, str, str], ...] = (
         lambda s: s.inflation != "exponential",
         "inflation",
         "with {cause}: tau is the time constant of inflation = 'exponential'",
+    ),
+    (
+        ("canopy_type", "reefed_fraction", "disreef_time"),
+        lambda s: s.inflation != "filling",
+        "inflation",
+        "with {cause}: it shapes inflation = 'filling' only",
     ),
     (
         ("logistic_midpoint", "logistic_rate"),
