@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from skydyn.cli import build_parser, main
@@ -175,6 +175,9 @@ def _inputs(draw):
 @given(_inputs())
 def test_every_explicit_parameter_is_the_one_simulated(inputs):
     presets, explicit, on_the_command_line = inputs
+    # tau shapes the exponential law only: a preset with a filling-time opening makes it unused.
+    chosen = [CANOPIES.get(presets["canopy"] or ""), JUMPS.get(presets["jump"] or "")]
+    assume("tau" not in explicit or not any(p and "inflation" in p.values for p in chosen))
     if on_the_command_line:
         argv = [
             *(

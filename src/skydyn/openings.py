@@ -129,7 +129,9 @@ def _stage_times(result: JumpResult, law: StagedInflation, stretch: float) -> tu
     return law.stage_times(v, rho, _at(result, speed, when), _at(result, result.density, when))
 
 
-def _fractions(law: Any, s: NDArray[np.float64], times: tuple[float, float, float] | None) -> NDArray[np.float64]:
+def _fractions(
+    law: Any, s: NDArray[np.float64], times: tuple[float, float, float] | None
+) -> NDArray[np.float64]:
     if times is not None:
         return np.array([staged_fraction(law, x, *times) for x in s])
     return np.array([law.fraction(x) for x in s])

@@ -155,12 +155,10 @@ def _opening_lines(result: JumpResult, system: str) -> list[str]:
             f"peak load {opening.peak_load_factor:.2f} g (drag over weight)"
         )
         snatch, pflanz = opening.snatch_force, opening.pflanz_force
+        unit, scale = ("lbf", POUND_FORCE) if imperial else ("N", 1.0)
         lines.append(
             f"    fills in {opening.filling_time:.2f} s, shock factor {opening.opening_shock_factor:.3f}, "
-            f"snatch {snatch / POUND_FORCE:.0f} lbf, Knacke/Pflanz {pflanz / POUND_FORCE:.0f} lbf"
-            if imperial
-            else f"    fills in {opening.filling_time:.2f} s, shock factor {opening.opening_shock_factor:.3f}, "
-            f"snatch {snatch:.0f} N, Knacke/Pflanz {pflanz:.0f} N"
+            f"snatch {snatch / scale:.0f} {unit}, Knacke/Pflanz {pflanz / scale:.0f} {unit}"
         )
     return lines
 

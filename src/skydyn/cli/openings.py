@@ -83,7 +83,9 @@ def _cell(value: float, kind: str, system: str) -> str:
 
 def table(rows: list[Any], system: str) -> str:
     """The chart as text: one block per altitude, one line per deployment speed."""
-    heads = [f"{title} [{_unit(kind, system)}]" if _unit(kind, system) else title for title, _, kind in _COLUMNS]
+    heads = [
+        f"{title} [{_unit(kind, system)}]" if _unit(kind, system) else title for title, _, kind in _COLUMNS
+    ]
     width = [max(len(h), 8) for h in heads]
     lines = []
     for altitude in dict.fromkeys(row.altitude for row in rows):

@@ -141,7 +141,9 @@ def start_stages(t, y, m):
             canopy_f[c, L.CF_DISREEF_START] = max(t1 + hold, canopy_f[c, L.CF_DISREEF_AT])
             canopy_f[c, L.CF_DISREEF_TIME] = np.inf
         elif t == stretch[c] + canopy_f[c, L.CF_DISREEF_START]:
-            canopy_f[c, L.CF_DISREEF_TIME] = _filling_time(canopy_f[c, L.CF_DISREEF_DISTANCE], canopy_f, c, y, m)
+            canopy_f[c, L.CF_DISREEF_TIME] = _filling_time(
+                canopy_f[c, L.CF_DISREEF_DISTANCE], canopy_f, c, y, m
+            )
 
 
 @jit()

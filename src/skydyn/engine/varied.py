@@ -75,6 +75,8 @@ def _direct(probe: Any, names: set[str], density: str) -> bool:
         not probe.canopy or probe.wing_loading is not None or probe.main_malfunction != "none"
     ):
         return False  # a malfunction scales the main's drag by a formula of its own
+    if "canopy_area" in names and probe.inflation == "filling":
+        return False  # the canopy's size sets its filling distances too
     if "deploy_altitude" in names and not probe.canopy:
         return False
     return "temperature_offset" not in names or (

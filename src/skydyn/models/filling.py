@@ -117,7 +117,9 @@ class StagedInflation:
         """A stage's filling time ``distance / speed * (1.225 / density)^k`` [s] (speeds below
         1 m/s count as 1 m/s, as in the core)."""
         check_range("speed", speed, 0.0, 2000.0, "m/s")
-        factor = (L.FILL_REFERENCE_DENSITY / density) ** self.density_exponent if self.density_exponent else 1.0
+        factor = (
+            (L.FILL_REFERENCE_DENSITY / density) ** self.density_exponent if self.density_exponent else 1.0
+        )
         return distance / max(speed, L.FILL_MIN_SPEED) * factor
 
     def stage_times(

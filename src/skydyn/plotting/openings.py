@@ -7,7 +7,7 @@ first use): one curve per deployment altitude.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from ..constants import POUND_FORCE
 from .jump import _new_figure
@@ -31,11 +31,14 @@ def figure_openings(rows: Sequence[OpeningRow], title: str | None = None, units:
         cells = [row for row in rows if row.altitude == altitude]
         speed = [float(convert_si(row.deploy_speed, "speed", units)) for row in cells]
         label = f"{format_quantity(altitude, 'length', units)} MSL"
-        style = {"color": f"C{k % 10}", "marker": "o", "markersize": 3}
+        style: dict[str, Any] = {"color": f"C{k % 10}", "marker": "o", "markersize": 3}
         ax_g.plot(speed, [row.opening.peak_load_factor for row in cells], label=label, **style)
         ax_f.plot(speed, [row.opening.peak_force / force_scale for row in cells], **style)
         ax_f.plot(
-            speed, [row.opening.snatch_force / force_scale for row in cells], linestyle=":", color=style["color"]
+            speed,
+            [row.opening.snatch_force / force_scale for row in cells],
+            linestyle=":",
+            color=style["color"],
         )
         ax_t.plot(speed, [row.opening.filling_time for row in cells], **style)
     ax_g.set_ylabel("peak load [g]")
