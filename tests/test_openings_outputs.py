@@ -99,3 +99,13 @@ def test_a_monte_carlo_on_packing_scatter_spreads_the_opening_load():
     assert 1.0 < rows[5.0] < rows[50.0] < rows[95.0] < 5.0
     # A slower fill (larger fill factor) opens softer: the load falls with it.
     assert np.corrcoef(np.argsort(np.argsort(fill)), np.argsort(np.argsort(load)))[0, 1] < -0.8
+
+
+def test_a_varied_canopy_size_with_a_filling_law_is_built_as_objects():
+    # The size sets the filling distances as well as the drag area: the packed fast path, which
+    # writes the drag area alone, must not take it.
+    from skydyn.engine.varied import pack_varied
+
+    base = JumpSpec(**JUMPS["sport-jump"].values)
+    assert pack_varied(base, {"canopy_area": np.array([15.0, 20.0])}) is None
+    assert pack_varied(base.replace(inflation="exponential"), {"canopy_area": np.array([15.0, 20.0])})

@@ -23,6 +23,9 @@ _CONTEXT: dict[str, dict[str, Any]] = {
     "constant_density": {"atmosphere": "constant"},
     "logistic_midpoint": {"inflation": "logistic"},
     "logistic_rate": {"inflation": "logistic"},
+    "fill_factor": {"inflation": "filling"},
+    "reefed_fraction": {"inflation": "filling", "canopy_type": "extended-skirt"},
+    "disreef_time": {"inflation": "filling", "canopy_type": "extended-skirt", "reefed_fraction": 0.1},
 }
 _RANGE = re.compile(r"the valid range [\[(][^\])]*[\])](?: [^\s;:,]+)?")
 
