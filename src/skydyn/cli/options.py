@@ -66,23 +66,22 @@ def add_jump_options(parser: argparse.ArgumentParser) -> None:
                 if isinstance(default, float)
                 else f" (default {default})"
             )
+            aliases = ("--exit-speed",) if spec_field.name == "aircraft_speed" else ()
             group.add_argument(
                 spec_field.option,
+                *aliases,
                 dest=dest,
                 default=argparse.SUPPRESS,
                 metavar=_metavar(spec_field.dimension, spec_field.choices),
                 help=(spec_field.help + shown).replace("%", "%%"),  # argparse formats help with %
             )
-    _add_deprecated(group)
-
-
-def _add_deprecated(group: Any) -> None:
     group.add_argument(
-        "--exit-speed",
-        dest="deprecated_exit_speed",
+        "--wind",
+        dest="wind_text",
         default=argparse.SUPPRESS,
-        metavar="SPEED",
-        help="deprecated: --vertical-exit-speed",
+        metavar="SPEED@DIR",
+        help="a constant wind: its speed and the direction it blows from, e.g. 15kt@270 (a bare speed "
+        "is m/s, or kt with --units imperial), or calm",
     )
 
 
@@ -143,11 +142,6 @@ def spec_from_args(
         spec = JumpSpec(**merge(values, given))
     except ParameterError as error:  # in the units the user reads (restate_message)
         raise ParameterError(restate_message(_blame(str(error), labels), system)) from None
-    if hasattr(args, "deprecated_exit_speed"):
-        warn(
-            command,
-            ["--exit-speed is deprecated: it is the vertical speed at exit; say --vertical-exit-speed"],
-        )
     varied = study(document, given, labels) if study else Study()
     in_file, here = input_layers(args, document, labels)
     checked = spec.replace(**varied.sample) if varied.sample else spec
@@ -191,16 +185,23 @@ def typed_options(args: argparse.Namespace, system: str = "si") -> tuple[dict[st
             else:
                 given[spec_field.name] = read_value(spec_field, raw, spec_field.name, system)
                 labels[spec_field.name] = f"{spec_field.option} {raw}"
-    if hasattr(args, "deprecated_exit_speed"):
-        raw = args.deprecated_exit_speed
-        if "vertical_exit_speed" in given:
-            raise ParameterError(
-                f"--exit-speed {raw} and {labels['vertical_exit_speed']} both give the vertical exit "
-                "speed; give --vertical-exit-speed only"
-            )
-        given["vertical_exit_speed"] = read_value(FIELDS["vertical_exit_speed"], raw, "--exit-speed", system)
-        labels["vertical_exit_speed"] = f"--exit-speed {raw}"
+    if hasattr(args, "wind_text"):
+        _typed_wind(args.wind_text, system, given, labels)
     return given, labels
+
+
+def _typed_wind(text: str, system: str, given: dict[str, Any], labels: dict[str, str]) -> None:
+    """``--wind SPEED@DIR`` (or ``calm``) as the constant wind's speed and direction."""
+    from ..io.wind_text import parse_wind
+
+    label = f"--wind {text}"
+    for name in ("wind_speed", "wind_direction"):
+        if name in given:
+            raise ParameterError(f"{label} and {labels[name]} both give the wind; give one of them")
+    speed, direction = parse_wind(text, system).report(0.0)  # the form, the units, the ranges
+    given["wind_speed"] = speed
+    given["wind_direction"] = round(direction, 9) % 360.0  # the typed degrees, less round-off
+    labels["wind_speed"] = labels["wind_direction"] = label
 
 
 def check_outputs(

@@ -31,7 +31,8 @@ import math
 
 from . import layout as L
 from .air import piece_density, speed_of_sound
-from .drag import inflated_fraction, jumper_drag_area
+from .airspeed import airspeed, wind_at
+from .drag import canopy_fraction, jumper_drag_area
 from .gravity import gravity
 from .jit import jit
 
@@ -63,23 +64,6 @@ def attitude_factor(path_angle, drag_area, lift_area):
     return c * c
 
 
-@jit(inline=True)
-def wind_at(h, q):
-    """(east, north) [m/s]: the segment's wind at h, linear in altitude from its table cell."""
-    dz = h - q[L.Q_WIND_ALTITUDE]
-    return q[L.Q_WIND_EAST] + q[L.Q_WIND_EAST_SLOPE] * dz, q[L.Q_WIND_NORTH] + q[L.Q_WIND_NORTH_SLOPE] * dz
-
-
-@jit(inline=True)
-def airspeed(y, q):
-    """|V| [m/s]: the speed relative to the air of a state with horizontal motion."""
-    we, wn = wind_at(y[L.ALTITUDE], q)
-    re = y[L.EAST_SPEED] - we
-    rn = y[L.NORTH_SPEED] - wn
-    v = y[L.DOWNWARD_SPEED]
-    return math.sqrt(re * re + rn * rn + v * v)
-
-
 @jit()
 def canopy_lift(t, path_angle, qi, canopy_f, canopy_i, opened, stretch):
     """(lift area C_L S [m^2], inflated fraction of the gliding canopies [-]) of the open canopies
@@ -90,14 +74,7 @@ def canopy_lift(t, path_angle, qi, canopy_f, canopy_i, opened, stretch):
         c = opened[k]
         if canopy_i[c, L.CI_FLIES] == 0 and canopy_f[c, L.CF_LIFT_AREA] == 0.0:
             continue
-        f = inflated_fraction(
-            canopy_i[c, L.CI_INFLATION],
-            canopy_f[c, L.CF_INFLATION_A],
-            canopy_f[c, L.CF_INFLATION_B],
-            canopy_f[c, L.CF_INFLATION_START],
-            c,
-            t - stretch[c],
-        )
+        f = canopy_fraction(t, canopy_f, canopy_i, c, stretch)
         area = canopy_f[c, L.CF_LIFT_AREA]
         if area != 0.0:
             lift += area * f * attitude_factor(path_angle, canopy_f[c, L.CF_DRAG_AREA], area)

@@ -18,6 +18,7 @@ import numpy as np
 
 from . import (
     air,
+    airspeed,
     bookkeeping,
     drag,
     drivers,
@@ -42,6 +43,7 @@ _MODULES = (
     layout,
     hooks,
     air,
+    airspeed,
     gravity,
     drag,
     triggers,

@@ -96,6 +96,7 @@ def core_functions(scenario: Any) -> Any:
 
         from . import (
             air,
+            airspeed,
             bookkeeping,
             drag,
             drivers,
@@ -115,6 +116,7 @@ def core_functions(scenario: Any) -> Any:
 
         modules = (
             air,
+            airspeed,
             drag,
             flight,
             flightplan,

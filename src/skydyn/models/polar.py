@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 from ..checks import ParameterError, check_range
 
-__all__ = ["GlidePolar", "SteadyGlide", "steady_glide"]
+__all__ = ["SPORT_RAM_AIR", "GlidePolar", "SteadyGlide", "steady_glide"]
 
 
 @dataclass(frozen=True)
@@ -97,3 +97,12 @@ def steady_glide(weight: float, density: float, lift_area: float, drag_area: flo
         glide_ratio=lift_area / drag_area,
         glide_angle=math.degrees(math.atan2(drag_area, lift_area)),
     )
+
+
+#: A sport ram-air main's polar (C), calibrated to the dropzone.com Skydiving Handbook's figures
+#: for a sport canopy, "about 20 miles per hour forward and 6 to 8 miles per hour down … 3 to 1
+#: glide" (FLIGHT-REFERENCE.md §2): with a 0.4 m^2 pilot and 0.5 m^2 of lines (the defaults of
+#: :class:`skydyn.spec.JumpSpec`), a 170 ft^2 main carrying 190 lb (1.12 lb/ft^2) at its trim
+#: C_L of 0.93 flies 19.9 mph forward and 7.0 mph down at sea level, a 2.85:1 glide. The shape
+#: (the least drag 0.08 at C_L 0.2) is an estimate; only the trim point is calibrated.
+SPORT_RAM_AIR = GlidePolar(drag_min=0.08, k=0.355, lift_at_drag_min=0.2, lift_range=(0.3, 1.3))

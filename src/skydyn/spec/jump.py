@@ -14,6 +14,7 @@ from ..checks import ParameterError, check_range
 from ..models.aerodynamics import HUMAN_FREEFALL
 from ..models.atmosphere import ConstantDensity, TabulatedAtmosphere, get_atmosphere
 from ..models.bodies import Canopy, Jumper
+from ..models.filling import filling_law
 from ..models.gravity import MEAN_EARTH_RADIUS, STANDARD_GRAVITY, InverseSquareGravity, get_gravity
 from ..models.inflation import ExponentialInflation, InflationLaw, InstantInflation, LogisticInflation
 from ..models.triggers import AadTrigger, AltitudeTrigger, SpeedTrigger, TimeTrigger, Trigger
@@ -27,6 +28,7 @@ from .fields import (
     TOTAL_MALFUNCTION_DRAG_AREA,
     JumpFields,
 )
+from .flight import forecast_temperature_offset, horizontal, main_canopy
 
 __all__ = ["MAX_PLANET_RADIUS", "USPA_MINIMUM_OPENING", "JumpSpec"]
 
@@ -128,6 +130,9 @@ class JumpSpec(JumpFields):
         return self.canopy_area
 
     def _inflation(self) -> InflationLaw:
+        if self.inflation == "filling":
+            area, fraction = self.main_canopy_area(), self.reefed_fraction
+            return filling_law(self.canopy_type, area, self.fill_factor, fraction, self.disreef_time)
         if self.inflation == "instant":
             return InstantInflation()
         if self.inflation == "logistic":
@@ -204,22 +209,18 @@ class JumpSpec(JumpFields):
                     name="drogue",
                     trigger=self._drogue_trigger(),
                     line_stretch_time=self.drogue_line_stretch,
-                    inflation=ExponentialInflation(self.drogue_tau),
+                    inflation=filling_law("hemispherical", self.drogue_area, self.fill_factor)
+                    if self.drogue_inflation == "filling"
+                    else ExponentialInflation(self.drogue_tau),
                 )
             )
         if self.canopy:
-            canopies.append(
-                Canopy(
-                    area=self.main_canopy_area(),
-                    drag_coefficient=self.main_drag_coefficient(),
-                    deploy_altitude=self._msl(self.deploy_altitude),
-                    line_stretch_time=self.line_stretch,
-                    inflation=self._inflation(),
-                    name="main",
-                    max_deploy_speed=self.canopy_max_speed,
-                    releases="drogue" if self.drogue_area is not None and self.release_drogue else None,
-                )
+            releases = "drogue" if self.drogue_area is not None and self.release_drogue else None
+            options = {"deploy_altitude": self._msl(self.deploy_altitude), "inflation": self._inflation()}
+            main = main_canopy(
+                self, line_stretch_time=self.line_stretch, max_deploy_speed=self.canopy_max_speed, **options
             )
+            canopies.append(dataclasses.replace(main, name="main", releases=releases))
         if self.reserve_area is not None:
             reserve: Trigger = AadTrigger(self.aad_altitude + self.ground_altitude, self.aad_speed)
             if self.cuts_away():
@@ -232,6 +233,9 @@ class JumpSpec(JumpFields):
                     name="reserve",
                     trigger=reserve,
                     line_stretch_time=self.reserve_line_stretch,
+                    inflation=filling_law("ram-air-reserve", self.reserve_area, self.fill_factor)
+                    if self.reserve_inflation == "filling"
+                    else ExponentialInflation(),
                     releases="main" if self.cuts_away() else None,
                 )
             )
@@ -250,7 +254,9 @@ class JumpSpec(JumpFields):
             return _profile(str(path.resolve()), stamp.st_mtime_ns, stamp.st_size)
         if self.atmosphere == "constant":
             return ConstantDensity(self.constant_density)
-        return get_atmosphere(self.atmosphere, temperature_offset=self.temperature_offset)
+        offset = forecast_temperature_offset(self)
+        offset = self.temperature_offset if offset is None else offset
+        return get_atmosphere(self.atmosphere, temperature_offset=offset)
 
     def check_heights(self, given: Collection[str] = ()) -> None:
         """Raise if the exit is not above the ground, or an opening altitude not between the two.
@@ -328,6 +334,7 @@ class JumpSpec(JumpFields):
             gravity=self.gravity_model(),
             ground_altitude=self.ground_altitude,
             exit_speed=self.vertical_exit_speed,
+            **horizontal(self),
         )
 
     def gravity_model(self) -> Any:

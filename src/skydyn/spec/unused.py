@@ -23,6 +23,9 @@ _MAIN = (
     "tau",
     "logistic_midpoint",
     "logistic_rate",
+    "canopy_type",
+    "reefed_fraction",
+    "disreef_time",
     "canopy_max_speed",
     "main_malfunction",
     "malfunction_drag_fraction",
@@ -36,9 +39,17 @@ _DROGUE = (
     "drogue_deploy_speed",
     "drogue_line_stretch",
     "drogue_tau",
+    "drogue_inflation",
     "release_drogue",
 )
-_RESERVE = ("reserve_cd", "aad_altitude", "aad_speed", "reserve_line_stretch", "cutaway_altitude")
+_RESERVE = (
+    "reserve_cd",
+    "aad_altitude",
+    "aad_speed",
+    "reserve_line_stretch",
+    "reserve_inflation",
+    "cutaway_altitude",
+)
 
 
 def _without(name: str) -> str:
@@ -72,6 +83,12 @@ _UNUSED: tuple[tuple[tuple[str, ...], Any, str, str], ...] = (
         "with {cause}: tau is the time constant of inflation = 'exponential'",
     ),
     (
+        ("canopy_type", "reefed_fraction", "disreef_time"),
+        lambda s: s.inflation != "filling",
+        "inflation",
+        "with {cause}: it shapes inflation = 'filling' only",
+    ),
+    (
         ("logistic_midpoint", "logistic_rate"),
         lambda s: s.inflation != "logistic",
         "inflation",
@@ -94,6 +111,49 @@ _UNUSED: tuple[tuple[tuple[str, ...], Any, str, str], ...] = (
         lambda s: not (isinstance(s.gravity, str) and s.gravity.strip().lower() == "inverse-square"),
         "gravity",
         "with {cause}: they shape gravity = 'inverse-square' only",
+    ),
+    (
+        ("canopy_lift_coefficient", "pilot_drag_area", "line_drag_area"),
+        lambda s: s.canopy_kind != "ram-air",
+        "canopy_kind",
+        "with {cause}: it shapes a ram-air main only (--canopy-kind ram-air, or [canopy] kind)",
+    ),
+    (
+        ("canopy_cd",),
+        lambda s: s.canopy_kind == "ram-air" and s.main_malfunction == "none",
+        "canopy_kind",
+        "with {cause}: a ram-air main's drag is its polar's at its lift coefficient, with the "
+        "pilot's and the lines' (give canopy_lift_coefficient, pilot_drag_area, line_drag_area)",
+    ),
+    (
+        ("steering", "canopy_heading", "bank", "pattern_downwind", "pattern_base", "pattern_final"),
+        lambda s: s.canopy_kind != "ram-air" and s.jumper_lift_coefficient == 0.0,
+        "canopy_kind",
+        "with {cause}: only a body with lift is steered (--canopy-kind ram-air)",
+    ),
+    (
+        ("canopy_heading",),
+        lambda s: s.steering != "heading",
+        "steering",
+        "with {cause}: the canopy holds a heading for steering = 'heading' only",
+    ),
+    (
+        ("pattern_downwind", "pattern_base", "pattern_final", "pattern_hand"),
+        lambda s: s.steering != "pattern",
+        "steering",
+        "with {cause}: the pattern's legs are flown for steering = 'pattern' only",
+    ),
+    (
+        ("wind_scale", "wind_veer"),
+        lambda s: s.wind_speed is None and s.wind_table is None and s.winds_aloft is None,
+        "wind_speed",
+        "without a wind: give one (--wind, --wind-table, or --winds-aloft and --wind-station)",
+    ),
+    (
+        ("forecast_temperatures",),
+        lambda s: s.winds_aloft is None,
+        "winds_aloft",
+        "without a winds-aloft bulletin: " + "{without}",
     ),
     (
         ("temperature_offset",),

@@ -1,0 +1,187 @@
+"""The horizontal side of a :class:`~skydyn.spec.JumpSpec`: its wind, aircraft, steering and ram-air main.
+
+The wind comes from one source: a constant wind (``wind_speed`` and ``wind_direction``), a winds
+table (CSV; a sounding's file with wind columns too), or an NWS winds-aloft bulletin and a
+station; ``wind_scale`` and ``wind_veer`` then scale and turn it at every level (a Monte Carlo
+on a forecast). Winds tables give altitudes above sea level, or heights above the ground.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from ..checks import ParameterError, check_range
+from ..models.bodies import Canopy
+from ..models.flight import Aircraft, Steering
+from ..models.polar import SPORT_RAM_AIR
+from ..models.wind import CALM, MAX_WIND_SPEED, WindProfile, wind_report
+
+if TYPE_CHECKING:
+    from .jump import JumpSpec
+
+__all__ = ["forecast_temperature_offset", "horizontal", "main_canopy", "mean_wind", "wind_profile"]
+
+#: The heights [m] between exit and opening the mean wind of the jump run is averaged over: this many.
+_MEAN_SAMPLES = 64
+
+
+def wind_profile(spec: JumpSpec) -> WindProfile:
+    """The jump's wind, from its one source, scaled and turned."""
+    sources = [
+        name
+        for name, given in (
+            ("wind_speed", spec.wind_speed is not None or spec.wind_direction is not None),
+            ("wind_table", spec.wind_table is not None),
+            ("winds_aloft", spec.winds_aloft is not None),
+        )
+        if given
+    ]
+    if len(sources) > 1:
+        raise ParameterError(f"{' and '.join(sources)} both give the wind; give one of them")
+    if spec.wind_station is not None and spec.winds_aloft is None:
+        raise ParameterError(f"wind_station = {spec.wind_station!r} needs winds_aloft, the bulletin it is in")
+    if spec.winds_aloft is not None and spec.wind_station is None:
+        raise ParameterError("winds_aloft needs wind_station, the bulletin's station to read (e.g. ABQ)")
+    check_range("wind_scale", spec.wind_scale, 0.0, 10.0, "")
+    check_range("wind_veer", spec.wind_veer, -360.0, 360.0, "deg")
+    wind = _source(spec)
+    if wind.is_calm or (spec.wind_scale == 1.0 and spec.wind_veer == 0.0):
+        return wind
+    turn = math.radians(spec.wind_veer)
+    c, s = math.cos(turn), math.sin(turn)
+    # Veering the direction it blows from by +a turns the vector it blows along clockwise by a.
+    east = [spec.wind_scale * (c * e + s * n) for e, n in zip(wind.east, wind.north, strict=True)]
+    north = [spec.wind_scale * (-s * e + c * n) for e, n in zip(wind.east, wind.north, strict=True)]
+    for z, e, n in zip(wind.altitudes, east, north, strict=True):
+        check_range(f"wind speed at {z:g} m (scaled)", math.hypot(e, n), 0.0, MAX_WIND_SPEED, "m/s")
+    return WindProfile(wind.altitudes, tuple(east), tuple(north), wind.source)
+
+
+def _source(spec: JumpSpec) -> WindProfile:
+    if spec.wind_speed is not None or spec.wind_direction is not None:
+        if spec.wind_speed is None or spec.wind_direction is None:
+            given = "wind_speed" if spec.wind_speed is not None else "wind_direction"
+            raise ParameterError(
+                f"{given} alone does not give a wind: give wind_speed and wind_direction "
+                "(--wind 15kt@270, or [wind] speed and direction)"
+            )
+        if spec.wind_speed == 0.0:
+            return CALM
+        return WindProfile.constant(spec.wind_speed, spec.wind_direction)
+    if spec.wind_table is not None:
+        return _table(*_stamp(spec.wind_table, "wind_table"), spec.ground_altitude)
+    if spec.winds_aloft is not None:
+        return _bulletin(*_stamp(spec.winds_aloft, "winds_aloft")).station(str(spec.wind_station)).wind()
+    return CALM
+
+
+def _stamp(path: str, field: str) -> tuple[str, int, int]:
+    """(resolved path, modification time, size): a file read once per version."""
+    resolved = Path(path)
+    try:
+        stat = resolved.stat()
+    except OSError as error:
+        raise ParameterError(f"{field} = {path!r} cannot be read: {error.strerror or error}") from None
+    return str(resolved.resolve()), stat.st_mtime_ns, stat.st_size
+
+
+@functools.lru_cache(maxsize=16)
+def _table(path: str, modified: int, size: int, ground: float) -> WindProfile:
+    from ..io.soundings import read_sounding_wind
+    from ..io.wind_table import read_wind_table
+
+    try:
+        return read_wind_table(path, ground_altitude=ground)
+    except ParameterError as error:
+        try:  # a sounding's file, with its wind columns
+            wind = read_sounding_wind(path)
+        except ParameterError:
+            raise error from None
+        if wind is None:
+            raise error from None
+        return wind
+
+
+@functools.lru_cache(maxsize=16)
+def _bulletin(path: str, modified: int, size: int) -> Any:
+    from ..io.winds_aloft import read_winds_aloft
+
+    return read_winds_aloft(path)
+
+
+def forecast_temperature_offset(spec: JumpSpec) -> float | None:
+    """The bulletin's mean temperature offset from the standard atmosphere [K] up to the exit, when
+    the jump's temperatures come from its winds-aloft bulletin; None otherwise."""
+    if spec.winds_aloft is None or not spec.forecast_temperatures or spec.wind_station is None:
+        return None
+    if spec.atmosphere not in ("us1976", "nasa-glenn"):
+        return None
+    if spec.temperature_offset != 0.0:
+        raise ParameterError(
+            f"temperature_offset = {spec.temperature_offset:g} K and the winds-aloft bulletin's "
+            "temperatures both give the day's temperature; give one (forecast_temperatures = false "
+            "to use temperature_offset)"
+        )
+    forecast = _bulletin(*_stamp(spec.winds_aloft, "winds_aloft")).station(spec.wind_station)
+    try:
+        offset = forecast.temperature_offset(top=spec._msl(spec.exit_altitude))
+    except ParameterError:  # no temperature forecast at or below the exit: the lowest ones
+        offset = forecast.temperature_offset()
+    return float(offset[0])
+
+
+def mean_wind(wind: WindProfile, top: float, bottom: float) -> tuple[float, float]:
+    """The mean wind (east, north) [m/s] between two altitudes [m], averaged over height."""
+    if top <= bottom:
+        return wind.at(top)
+    step = (top - bottom) / _MEAN_SAMPLES
+    samples = [wind.at(bottom + (k + 0.5) * step) for k in range(_MEAN_SAMPLES)]
+    return (sum(e for e, _ in samples) / _MEAN_SAMPLES, sum(n for _, n in samples) / _MEAN_SAMPLES)
+
+
+def jump_run_heading(spec: JumpSpec, wind: WindProfile) -> float:
+    """The jump run: as given, else into the mean wind between exit and the main's opening [deg]."""
+    if spec.jump_run is not None:
+        return check_range("jump_run", spec.jump_run, 0.0, 360.0, "deg")
+    opening = spec._msl(spec.deploy_altitude) if spec.canopy else spec.ground_altitude
+    speed, direction = wind_report(*mean_wind(wind, spec._msl(spec.exit_altitude), opening))
+    return round(direction, 9) % 360.0 if speed > 0.0 else 0.0
+
+
+def horizontal(spec: JumpSpec) -> dict[str, Any]:
+    """The Scenario's horizontal arguments: wind, aircraft, steering, exit position and target."""
+    wind = wind_profile(spec)
+    steering = Steering(
+        mode=spec.steering,
+        heading=spec.canopy_heading,
+        bank=spec.bank,
+        downwind_height=spec.pattern_downwind,
+        base_height=spec.pattern_base,
+        final_height=spec.pattern_final,
+        hand=spec.pattern_hand,
+    )
+    return {
+        "wind": wind,
+        "aircraft": Aircraft(spec.aircraft_speed, jump_run_heading(spec, wind)),
+        "steering": steering,
+        "exit_position": (spec.exit_east, spec.exit_north),
+        "target": (0.0, 0.0),
+    }
+
+
+def main_canopy(spec: JumpSpec, **options: Any) -> Canopy:
+    """The main: of pure drag, or a ram-air wing on the sport polar (a malfunctioned one drags only)."""
+    area = spec.main_canopy_area()
+    if spec.canopy_kind == "ram-air" and spec.main_malfunction == "none":
+        return Canopy.ram_air(
+            area,
+            SPORT_RAM_AIR,
+            spec.canopy_lift_coefficient,
+            pilot_drag_area=spec.pilot_drag_area,
+            line_drag_area=spec.line_drag_area,
+            **options,
+        )
+    return Canopy(area=area, drag_coefficient=spec.main_drag_coefficient(), **options)
