@@ -138,9 +138,11 @@ def test_bad_filling_parameters_are_refused():
 
 
 def _fun_jump(canopy: str, law: str | None = None):
+    """The fun jump on a canopy preset; with ``law`` given, as the paper models canopies: pure drag
+    (C_D 1.5) opening by that law."""
     values = {**JUMPERS["belly"].values, **CANOPIES[canopy].values}
     if law is not None:
-        values["inflation"] = law
+        values.update(inflation=law, canopy_kind="drag", canopy_cd=1.5)
     spec = JumpSpec(
         **values, exit_altitude=4115.0, deploy_altitude=914.4, atmosphere="us1976", gravity="9.80665"
     )
@@ -160,8 +162,12 @@ def test_a_student_canopy_opens_softer_than_a_small_one():
 
 
 def test_sport_openings_come_out_at_3_to_5_g_where_the_paper_law_gives_8_to_11():
-    for canopy in ("sport-120", "sport-190", "student-260"):
+    # Typical sport openings are 3-5 g (FLIGHT-REFERENCE.md section 3); a student main at a light
+    # wing loading opens softer still.
+    for canopy in ("sport-120", "sport-190"):
         assert 3.0 <= _fun_jump(canopy).peak_load_factor <= 5.0, canopy
+    assert 1.5 <= _fun_jump("student-260").peak_load_factor < _fun_jump("sport-190").peak_load_factor
+    for canopy in ("sport-120", "sport-190", "student-260"):
         assert 7.0 <= _fun_jump(canopy, "exponential").peak_load_factor <= 11.0, canopy
 
 

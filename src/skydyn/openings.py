@@ -200,7 +200,8 @@ def openings(result: JumpResult, *, added_mass: bool = False, porosity: float = 
     scenario = result.scenario
     time = result.time
     pressure = 0.5 * result.density * air_speed(result) ** 2
-    load = pressure * result.drag_area / (scenario.jumper.mass * STANDARD_GRAVITY)
+    # The aerodynamic force over the weight: drag and, on a gliding canopy, lift (the core's).
+    load = result.load_factor
     deployments = result.deployments
     found = []
     for index, deployment in enumerate(deployments):
@@ -217,8 +218,15 @@ def openings(result: JumpResult, *, added_mass: bool = False, porosity: float = 
         times = _stage_times(result, law, stretch) if isinstance(law, StagedInflation) else None
         fraction = _fractions(law, time[window] - stretch, times)
         force = pressure[window] * canopy.drag_area * fraction
+        if canopy.lift_area > 0.0:
+            # A gliding wing carries the system's drag and lift, less the jumper's fading drag.
+            weight = scenario.jumper.mass * STANDARD_GRAVITY
+            jumper = pressure[window] * scenario.jumper.drag_area * (1.0 - fraction)
+            force = np.maximum(load[window] * weight - jumper, 0.0)
         if added_mass:
-            force = force + _added_mass_force(result, window, canopy.drag_area, fraction, porosity)
+            # The added mass is the canopy's size: a gliding wing's as it opens, square to the air.
+            size = canopy.stall_drag_coefficient * canopy.area if canopy.lift_area > 0.0 else canopy.drag_area
+            force = force + _added_mass_force(result, window, size, fraction, porosity)
         force_time, peak_force = _peak(time[window], force)
         until = int(np.searchsorted(time, min(following, time[-1]), side="right"))
         load_window = slice(start, max(until, start + 1))

@@ -22,8 +22,12 @@ FOOT = 0.3048  # m, exact
 PAPER = "Kosaido, Saptaji & Wibowo (2026), Table 1"
 RAM_AIR = (
     "slider-reefed opening after Potvin, Peek & Brocato (2001), stage constants estimates "
-    "(skydyn.models.filling_types.SLIDER); Cd 1.5 as the fun jump's"
+    "(skydyn.models.filling_types.SLIDER); a gliding wing on skydyn's sport polar "
+    "(skydyn.models.polar.SPORT_RAM_AIR, calibrated to the Skydiving Handbook's 20 mph forward, "
+    "7 mph down, 3:1)"
 )
+#: A ram-air main's preset fields: a gliding wing with a slider-reefed filling-time opening.
+_GLIDING = {"canopy_kind": "ram-air", "inflation": "filling", "canopy_type": "ram-air"}
 
 
 @dataclass(frozen=True)
@@ -64,6 +68,29 @@ JUMPERS = MappingProxyType(
                 mass=190 * POUND,
                 terminal_speed=160 * MPH,
             ),
+            _preset(
+                "tracking",
+                "a tracking jumper, 190 lb: 0.7 m^2, C_D 0.55, C_L 0.5 (a 0.9 glide: 85 mph down, 77 mph "
+                "forward at sea level)",
+                "estimates within the tracking speeds jumpers report (80-100 mph down, about a 1:1 "
+                "glide); the flat drag of the 'Slick Sin' skydiver of hartmandrector/polar (C_D S "
+                "0.75 m^2) bounds it (FLIGHT-REFERENCE.md section 2)",
+                mass=190 * POUND,
+                cd=0.55,
+                area=0.7,
+                jumper_lift_coefficient=0.5,
+            ),
+            _preset(
+                "wingsuit",
+                "a wingsuit (Aura 5 polar), 77.5 kg, 2 m^2 at C_L 0.45: a 2.9 glide, 29 mph down, "
+                "82 mph forward at sea level",
+                "hartmandrector/polar (MIT) polar-data.ts, Aura 5: S 2 m^2, m 77.5 kg, C_D = 0.1014 + "
+                "0.4021 (C_L - 0.0790)^2 (FLIGHT-REFERENCE.md section 2)",
+                mass=77.5,
+                cd=0.1014 + 0.4021 * (0.45 - 0.0790) ** 2,
+                area=2.0,
+                jumper_lift_coefficient=0.45,
+            ),
         )
     }
 )
@@ -97,18 +124,27 @@ CANOPIES = MappingProxyType(
             *(
                 _preset(
                     f"{kind}-{size}",
-                    f"{size} ft^2 {kind} ram-air main, Cd 1.5, slider-reefed filling-time opening",
+                    f"{size} ft^2 {kind} ram-air main: a gliding wing, slider-reefed filling-time opening",
                     f"{RAM_AIR}; {size} ft^2: {why}",
                     canopy_area=size * FOOT**2,
-                    canopy_cd=1.5,
-                    inflation="filling",
-                    canopy_type="ram-air",
+                    **_GLIDING,
                 )
                 for kind, size, why in (
-                    ("sport", 120, "a small sport main"),
+                    ("sport", 120, "a small sport main (1.6 lb/ft^2 at 190 lb)"),
+                    ("sport", 150, "a sport main (1.3 lb/ft^2 at 190 lb)"),
+                    ("sport", 170, "a sport main (1.1 lb/ft^2 at 190 lb)"),
                     ("sport", 190, "the fun jump's main (1.0 lb/ft^2 at 190 lb)"),
+                    ("sport", 230, "a large sport main (0.8 lb/ft^2 at 190 lb)"),
                     ("student", 260, "a student main, large for a light wing loading"),
+                    ("student", 290, "a large student main"),
                 )
+            ),
+            _preset(
+                "drag-190",
+                "the fun jump's 190 ft^2 main as the paper models canopies: pure drag, Cd 1.5",
+                "Kosaido et al. (2026): a canopy of pure drag; Cd 1.5 as the paper's",
+                canopy_area=190 * FOOT**2,
+                canopy_cd=1.5,
             ),
             _preset(
                 "t10",
@@ -173,9 +209,7 @@ JUMPS = MappingProxyType(
                 exit_altitude=13500 * FOOT,
                 deploy_altitude=3000 * FOOT,
                 canopy_area=190 * FOOT**2,
-                canopy_cd=1.5,
-                inflation="filling",
-                canopy_type="ram-air",
+                **_GLIDING,
                 reserve_area=176 * FOOT**2,
                 reserve_inflation="filling",
                 atmosphere="us1976",
@@ -194,9 +228,7 @@ JUMPS = MappingProxyType(
                 exit_altitude=13500 * FOOT,
                 deploy_altitude=4500 * FOOT,
                 canopy_area=365 * FOOT**2,
-                canopy_cd=1.5,
-                inflation="filling",
-                canopy_type="ram-air",
+                **_GLIDING,
                 drogue_area=1.0,
                 drogue_cd=0.8,
                 drogue_deploy_time=3.0,

@@ -113,6 +113,7 @@ def simulate_dop853(scenario: Scenario, *, dt: float, t_max: float, rtol: float,
             "north",
             "east_speed",
             "north_speed",
+            "load_factor",
         )
     }
     hits: list[EventHit] = []
@@ -204,7 +205,13 @@ def _record(jump: _Jump, columns: dict[str, list[Any]], ts: list[float], ys: lis
         columns["time"].append(when)
         columns["altitude"].append(float(state[L.ALTITUDE]))
         columns["speed"].append(float(state[L.DOWNWARD_SPEED]))
-        columns["acceleration"].append(float(jump.derivative(when, state[: jump.n])[L.DOWNWARD_SPEED]))
+        rates = jump.derivative(when, state[: jump.n])
+        columns["acceleration"].append(float(rates[L.DOWNWARD_SPEED]))
+        up = float(core.gravity(q, qi, state[L.ALTITUDE])) - float(rates[L.DOWNWARD_SPEED])
+        sideways = (rates[L.EAST_SPEED], rates[L.NORTH_SPEED]) if jump.n > L.VERTICAL_STATE else (0.0, 0.0)
+        columns["load_factor"].append(
+            math.sqrt(up * up + sideways[0] ** 2 + sideways[1] ** 2) / STANDARD_GRAVITY
+        )
         columns["density"].append(float(core.density_at(q, qi, m[2], state[L.ALTITUDE])))
         columns["mach"].append(mach)
         columns["drag_area"].append(jumper + area if qi[L.QI_OPEN] > 0 else jumper)

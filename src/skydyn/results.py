@@ -41,6 +41,7 @@ SERIES_UNITS = {
     "east_speed": "m/s",
     "north_speed": "m/s",
     "airspeed": "m/s",
+    "load_factor": "1",
     "phase": "",
 }
 
@@ -96,6 +97,8 @@ drag_area, inflation : ndarray, shape (n,)
     east, north, east_speed, north_speed, airspeed : ndarray, shape (n,)
         Horizontal position [m] and ground velocity [m/s] (constant without horizontal
         motion), and the speed through the air [m/s].
+    load_factor : ndarray, shape (n,)
+        The aerodynamic force (drag and lift) over the weight at standard gravity [-].
     events : list of EventHit
         Located events in time order (``deploy``, ``max_speed``, ``ground``).
     deployments : list of Deployment
@@ -120,6 +123,7 @@ drag_area, inflation : ndarray, shape (n,)
     north: NDArray[np.float64]
     east_speed: NDArray[np.float64]
     north_speed: NDArray[np.float64]
+    load_factor: NDArray[np.float64]
     events: list[EventHit]
     deployments: list[Deployment]
     summary: Summary
@@ -321,6 +325,7 @@ def result_from_core(
         north=series[:, L.S_NORTH].copy(),
         east_speed=series[:, L.S_EAST_SPEED].copy(),
         north_speed=series[:, L.S_NORTH_SPEED].copy(),
+        load_factor=series[:, L.S_LOAD_FACTOR].copy(),
         events=events,
         deployments=deployments,
         summary=summary_from_row(row, code),

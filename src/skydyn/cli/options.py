@@ -66,15 +66,20 @@ def add_jump_options(parser: argparse.ArgumentParser) -> None:
                 if isinstance(default, float)
                 else f" (default {default})"
             )
-            aliases = ("--exit-speed",) if spec_field.name == "aircraft_speed" else ()
             group.add_argument(
                 spec_field.option,
-                *aliases,
                 dest=dest,
                 default=argparse.SUPPRESS,
                 metavar=_metavar(spec_field.dimension, spec_field.choices),
                 help=(spec_field.help + shown).replace("%", "%%"),  # argparse formats help with %
             )
+    group.add_argument(
+        "--exit-speed",
+        dest="exit_speed_text",
+        default=argparse.SUPPRESS,
+        metavar="SPEED",
+        help="the aircraft's airspeed at exit, as --aircraft-speed",
+    )
     group.add_argument(
         "--wind",
         dest="wind_text",
@@ -187,6 +192,14 @@ def typed_options(args: argparse.Namespace, system: str = "si") -> tuple[dict[st
                 labels[spec_field.name] = f"{spec_field.option} {raw}"
     if hasattr(args, "wind_text"):
         _typed_wind(args.wind_text, system, given, labels)
+    if hasattr(args, "exit_speed_text"):
+        label = f"--exit-speed {args.exit_speed_text}"
+        if "aircraft_speed" in given:
+            raise ParameterError(f"{label} and {labels['aircraft_speed']} both give the aircraft's airspeed")
+        given["aircraft_speed"] = read_value(
+            FIELDS["aircraft_speed"], args.exit_speed_text, "--exit-speed", system
+        )
+        labels["aircraft_speed"] = label
     return given, labels
 
 

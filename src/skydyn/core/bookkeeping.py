@@ -15,6 +15,7 @@ from . import layout as L
 from .air import density_at
 from .drag import canopy_area, jumper_drag_area
 from .flight import airspeed
+from .gravity import gravity
 from .jit import jit
 from .rhs import mach_number
 
@@ -37,8 +38,8 @@ def note_speed(t, y, acc):
 
 
 @jit()
-def record_point(series, book, t, y, acceleration, phase, m):
-    """Record an output point with its derived quantities (series mode)."""
+def record_point(series, book, t, y, dydt, phase, m):
+    """Record an output point with its derived quantities (series mode); ``dydt`` its derivative."""
     n = book[L.B_SERIES]
     book[L.B_SERIES] = n + 1
     if n >= series.shape[0]:
@@ -51,6 +52,7 @@ def record_point(series, book, t, y, acceleration, phase, m):
     series[n, L.S_TIME] = t
     series[n, L.S_ALTITUDE] = h
     series[n, L.S_SPEED] = y[L.DOWNWARD_SPEED]
+    acceleration = dydt[L.DOWNWARD_SPEED]
     series[n, L.S_ACCELERATION] = acceleration
     series[n, L.S_DENSITY] = density_at(q, qi, rows, h)
     series[n, L.S_MACH] = mach
@@ -62,6 +64,12 @@ def record_point(series, book, t, y, acceleration, phase, m):
     series[n, L.S_NORTH] = y[L.NORTH]
     series[n, L.S_EAST_SPEED] = y[L.EAST_SPEED]
     series[n, L.S_NORTH_SPEED] = y[L.NORTH_SPEED]
+    up = gravity(q, qi, h) - acceleration
+    if qi[L.QI_STATE] == L.VERTICAL_STATE:
+        series[n, L.S_LOAD_FACTOR] = abs(up) / STANDARD_GRAVITY
+    else:
+        east, north = dydt[L.EAST_SPEED], dydt[L.NORTH_SPEED]
+        series[n, L.S_LOAD_FACTOR] = math.sqrt(east * east + north * north + up * up) / STANDARD_GRAVITY
 
 
 @jit()

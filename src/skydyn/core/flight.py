@@ -66,9 +66,16 @@ def attitude_factor(path_angle, drag_area, lift_area):
 
 @jit()
 def canopy_lift(t, path_angle, qi, canopy_f, canopy_i, opened, stretch):
-    """(lift area C_L S [m^2], inflated fraction of the gliding canopies [-]) of the open canopies
-    at ``path_angle`` below the horizon [rad] (:func:`attitude_factor`)."""
+    """(lift area C_L S, drag area beyond the trim's [m^2], inflated fraction of the gliding
+    canopies [-]) of the open canopies at ``path_angle`` below the horizon [rad].
+
+    Off its trim path a lifting canopy lifts less (:func:`attitude_factor`, ``cos^2`` of the
+    angle off the path) and drags more: its drag coefficient rises toward its value square to
+    the flow as ``sin^2`` of that angle, so that a canopy opening in a vertical relative wind
+    drags as the stalled wing it is, not as the gliding one it becomes.
+    """
     lift = 0.0
+    extra = 0.0
     flying = 0.0
     for k in range(qi[L.QI_OPEN]):
         c = opened[k]
@@ -77,10 +84,12 @@ def canopy_lift(t, path_angle, qi, canopy_f, canopy_i, opened, stretch):
         f = canopy_fraction(t, canopy_f, canopy_i, c, stretch)
         area = canopy_f[c, L.CF_LIFT_AREA]
         if area != 0.0:
-            lift += area * f * attitude_factor(path_angle, canopy_f[c, L.CF_DRAG_AREA], area)
+            factor = attitude_factor(path_angle, canopy_f[c, L.CF_DRAG_AREA], area)
+            lift += area * f * factor
+            extra += (canopy_f[c, L.CF_STALL_DRAG_AREA] - canopy_f[c, L.CF_DRAG_AREA]) * f * (1.0 - factor)
         if canopy_i[c, L.CI_FLIES] != 0 and f > flying:
             flying = f
-    return lift, flying
+    return lift, extra, flying
 
 
 @jit(inline=True)
@@ -166,7 +175,8 @@ def flight_derivative(t, y, area, dydt, row, m):
     canopies = 0.0
     if qi[L.QI_OPEN] > 0:
         canopies = area
-        canopy_lift_area, flying = canopy_lift(t, path, qi, m[5], m[6], m[7], m[8])
+        canopy_lift_area, stalled, flying = canopy_lift(t, path, qi, m[5], m[6], m[7], m[8])
+        canopies += stalled
         scale = 1.0 - flying
         lift = lift * scale + canopy_lift_area
     vertical = jumper * scale + canopies
@@ -209,6 +219,7 @@ def flight_relaxation_rate(y, area, t, mach, rho, m):
         for k in range(qi[L.QI_OPEN]):
             c = m[7][k]
             canopy_lift_area += m[5][c, L.CF_LIFT_AREA]
+            area += max(m[5][c, L.CF_STALL_DRAG_AREA] - m[5][c, L.CF_DRAG_AREA], 0.0)
             if m[6][c, L.CI_FLIES] != 0:
                 flying = 1.0
         jumper = jumper * (1.0 - flying) + area

@@ -104,7 +104,8 @@ CF_FILL_TIME = 15  # t1 [s], set at line stretch
 CF_DISREEF_START = 16  # disreef [s after line stretch], set at line stretch
 CF_DISREEF_TIME = 17  # t2 [s], set at disreef
 CF_LIFT_AREA = 18  # C_L S at trim [m^2]: 0 for a canopy of pure drag
-N_CF = 19
+CF_STALL_DRAG_AREA = 19  # a lifting canopy's C_D S when the air meets it square on [m^2]
+N_CF = 20
 
 CI_TRIGGER = 0  # TRIGGER_*
 CI_INFLATION = 1  # INFLATION_*

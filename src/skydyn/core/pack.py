@@ -327,6 +327,7 @@ def _pack_canopies(
         canopy_i[c, L.CI_INFLATION] = inflation_kind
         canopy_i[c, L.CI_RELEASES] = names.index(canopy.releases) if canopy.releases is not None else -1
         row[L.CF_LIFT_AREA] = canopy.lift_area
+        row[L.CF_STALL_DRAG_AREA] = canopy.stall_drag_coefficient * canopy.area if canopy.lift_area else 0.0
         canopy_i[c, L.CI_FLIES] = 1 if canopy.includes_pilot else 0
 
 

@@ -76,7 +76,7 @@ def start_segment(t, y, ys, ev, before, acc, book, trackers, series, phase, m):
     track(trackers[MACH], True, t, y, mach)
     track(trackers[DECELERATION], True, t, y, -a)
     if book[L.B_RECORD] != 0 and book[L.B_SEGMENTS] == 0:
-        record_point(series, book, t, y, a, phase, m)
+        record_point(series, book, t, y, k[0], phase, m)
     return area, rho, mach
 
 
@@ -275,7 +275,7 @@ def integrate_segment(
         if with_canopy:
             track(decel_tracker, False, t, y, -a_new)
         if record:
-            record_point(series, book, t, y, a_new, phase, m)
+            record_point(series, book, t, y, k[0], phase, m)
     acc[L.A_T] = t
 
 
@@ -292,7 +292,7 @@ def end_at_event(t, ys, acc, book, trackers, series, phase, m):
     track(trackers[MACH], False, t, y, mach_number(y, m))
     track(trackers[DECELERATION], False, t, y, -a)
     if book[L.B_RECORD] != 0:
-        record_point(series, book, t, y, a, phase, m)
+        record_point(series, book, t, y, ys[Y_SCRATCH], phase, m)
 
 
 @jit()

@@ -176,6 +176,10 @@ class Canopy:
         Trim lift coefficient on ``area`` [-], in [0, 5]. Default 0: a canopy of pure drag (a
         round canopy, a drogue), which drifts with the wind. A ram-air canopy flies
         (:meth:`ram_air`), steered as the jump's :class:`~skydyn.models.flight.Steering` says.
+    stall_drag_coefficient : float
+        A lifting canopy's drag coefficient on ``area`` when the air meets it square on (opening in
+        a vertical relative wind) [-], in (0, 5]. Default 1.17, a square flat plate normal to the
+        flow (Hoerner, *Fluid-Dynamic Drag*, 1965, ch. 3): an estimate for a stalled ram-air wing.
     includes_pilot : bool
         Whether ``drag_coefficient`` is the whole system's, the pilot's and the lines' drag
         included (C_D = C_D,canopy + (C_D A)_pilot / S + (C_D A)_lines / S): the jumper's
@@ -201,10 +205,12 @@ class Canopy:
     max_deploy_speed: float | None = None
     lift_coefficient: float = 0.0
     includes_pilot: bool = False
+    stall_drag_coefficient: float = 1.17
 
     def __post_init__(self) -> None:
         check_range("canopy_area", self.area, 0.0, 5000.0, "m^2", low_open=True)
         check_range("canopy lift_coefficient", self.lift_coefficient, 0.0, 5.0, "")
+        check_range("stall_drag_coefficient", self.stall_drag_coefficient, 0.0, 5.0, "", low_open=True)
         check_range("canopy_cd", self.drag_coefficient, 0.0, 10.0, "", low_open=True)
         check_range("line_stretch_time", self.line_stretch_time, 0.0, 60.0, "s")
         if self.trigger is None:

@@ -8,13 +8,14 @@ on a forecast). Winds tables give altitudes above sea level, or heights above th
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import math
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from ..checks import ParameterError, check_range
-from ..models.bodies import Canopy
+from ..models.bodies import Canopy, Jumper
 from ..models.flight import Aircraft, Steering
 from ..models.polar import SPORT_RAM_AIR
 from ..models.wind import CALM, MAX_WIND_SPEED, WindProfile, wind_report
@@ -22,7 +23,14 @@ from ..models.wind import CALM, MAX_WIND_SPEED, WindProfile, wind_report
 if TYPE_CHECKING:
     from .jump import JumpSpec
 
-__all__ = ["forecast_temperature_offset", "horizontal", "main_canopy", "mean_wind", "wind_profile"]
+__all__ = [
+    "flying_jumper",
+    "forecast_temperature_offset",
+    "horizontal",
+    "main_canopy",
+    "mean_wind",
+    "wind_profile",
+]
 
 #: The heights [m] between exit and opening the mean wind of the jump run is averaged over: this many.
 _MEAN_SAMPLES = 64
@@ -170,6 +178,15 @@ def horizontal(spec: JumpSpec) -> dict[str, Any]:
         "exit_position": (spec.exit_east, spec.exit_north),
         "target": (0.0, 0.0),
     }
+
+
+def flying_jumper(spec: JumpSpec, jumper: Jumper) -> Jumper:
+    """``jumper`` with the spec's horizontal drag ratio and freefall lift coefficient."""
+    return dataclasses.replace(
+        jumper,
+        horizontal_drag_ratio=spec.horizontal_drag_ratio,
+        lift_coefficient=spec.jumper_lift_coefficient,
+    )
 
 
 def main_canopy(spec: JumpSpec, **options: Any) -> Canopy:

@@ -28,7 +28,7 @@ from .fields import (
     TOTAL_MALFUNCTION_DRAG_AREA,
     JumpFields,
 )
-from .flight import forecast_temperature_offset, horizontal, main_canopy
+from .flight import flying_jumper, forecast_temperature_offset, horizontal, main_canopy
 
 __all__ = ["MAX_PLANET_RADIUS", "USPA_MINIMUM_OPENING", "JumpSpec"]
 
@@ -112,6 +112,7 @@ class JumpSpec(JumpFields):
             base = Jumper.from_drag_area(self.mass, self.drag_area)
         else:
             base = Jumper(self.mass, self.cd, self.area)
+        base = flying_jumper(self, base)
         if self.mach_drag == "human":
             # The human table's shape, scaled so that its subsonic C_D is the jumper's.
             cd = float(base.drag_coefficient)  # type: ignore[arg-type]

@@ -26,6 +26,13 @@ _CONTEXT: dict[str, dict[str, Any]] = {
     "fill_factor": {"inflation": "filling"},
     "reefed_fraction": {"inflation": "filling", "canopy_type": "extended-skirt"},
     "disreef_time": {"inflation": "filling", "canopy_type": "extended-skirt", "reefed_fraction": 0.1},
+    "wind_speed": {"wind_direction": 270.0},
+    "wind_direction": {"wind_speed": 5.0},
+    "wind_scale": {"wind_speed": 5.0, "wind_direction": 270.0},
+    "wind_veer": {"wind_speed": 5.0, "wind_direction": 270.0},
+    "canopy_lift_coefficient": {"canopy_kind": "ram-air"},
+    "pilot_drag_area": {"canopy_kind": "ram-air"},
+    "line_drag_area": {"canopy_kind": "ram-air"},
 }
 _RANGE = re.compile(r"the valid range [\[(][^\])]*[\])](?: [^\s;:,]+)?")
 
