@@ -182,7 +182,7 @@ def test_rk4_and_dop853_agree_on_a_windy_gliding_jump():
 def test_rk4_keeps_its_order_through_wind_levels_and_pattern_legs():
     reference = _windy_glide(0.01, "dop853").summary
     errors = []
-    steps = (0.2, 0.1, 0.05)
+    steps = (0.1, 0.05, 0.025)
     for dt in steps:
         s = _windy_glide(dt).summary
         errors.append(

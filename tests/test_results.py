@@ -37,6 +37,7 @@ def test_csv_has_units_and_full_precision(result, tmp_path):
         "east_speed [m/s]",
         "north_speed [m/s]",
         "airspeed [m/s]",
+        "load_factor [1]",
         "phase",
     ]
     assert len(rows) == len(result.time) + 1

@@ -134,8 +134,56 @@ def summary_text(
     if s.canopy_time is not None:
         tail += f", canopy time {s.canopy_time:.2f} s"
     lines.append(tail + f", status: {s.status}")
+    lines += _horizontal_lines(result, system)
     lines += _opening_lines(result, system)
     return "\n".join(lines)
+
+
+def _bearing(east: float, north: float) -> str:
+    """The bearing [deg true] of a position east and north of the origin."""
+    return f"{math.degrees(math.atan2(east, north)) % 360.0:03.0f}°"
+
+
+def _horizontal_lines(result: JumpResult, system: str) -> list[str]:
+    """Where the jump went: the wind and the aircraft, the drifts, the opening and landing points
+    (distance and bearing from the target, or from the point below exit), the landing speeds."""
+    scenario = result.scenario
+    if not scenario.horizontal:
+        return []
+    s = result.summary
+
+    def length(value: float) -> str:
+        return format_quantity(value, "length", system)
+
+    def speed(value: float | None) -> str:
+        return "—" if value is None else format_quantity(value, "speed", system, 2)
+
+    ground_wind = scenario.wind.report(scenario.ground_altitude)
+    exit_wind = scenario.wind.report(scenario.exit_altitude)
+    aircraft = scenario.aircraft
+    origin = "the target" if scenario.exit_position != (0.0, 0.0) else "the point below exit"
+    lines = [
+        f"  wind {speed(exit_wind[0])} from {exit_wind[1]:03.0f}° at exit, {speed(ground_wind[0])} from "
+        f"{ground_wind[1]:03.0f}° at the ground ({scenario.wind.source}); aircraft "
+        f"{speed(aircraft.airspeed)} on jump run {aircraft.heading:03.0f}°",
+        f"  freefall drift {length(s.freefall_drift)}"
+        + ("" if s.canopy_drift is None else f", canopy drift {length(s.canopy_drift)}"),
+    ]
+    for label, east, north in (
+        ("opening", s.opening_east, s.opening_north),
+        ("landing" if s.landing_east is not None else "end", s.final_east, s.final_north),
+    ):
+        if east is not None and north is not None:
+            lines.append(
+                f"  {label} point {length(math.hypot(east, north))} from {origin}, bearing "
+                f"{_bearing(east, north)} ({length(east)} east, {length(north)} north)"
+            )
+    if s.landing_ground_speed is not None:
+        lines.append(
+            f"  landing: ground speed {speed(s.landing_ground_speed)}, vertical "
+            f"{speed(s.landing_vertical_speed)}, airspeed {speed(s.landing_airspeed)}"
+        )
+    return lines
 
 
 def _opening_lines(result: JumpResult, system: str) -> list[str]:
@@ -152,7 +200,7 @@ def _opening_lines(result: JumpResult, system: str) -> list[str]:
         lines.append(f"  {opening.canopy} opening: line stretch at {speed} (dynamic pressure {q})")
         lines.append(
             f"    peak force {pull} at {opening.peak_force_time:.2f} s, "
-            f"peak load {opening.peak_load_factor:.2f} g (drag over weight)"
+            f"peak load {opening.peak_load_factor:.2f} g (aerodynamic force over weight)"
         )
         snatch, pflanz = opening.snatch_force, opening.pflanz_force
         unit, scale = ("lbf", POUND_FORCE) if imperial else ("N", 1.0)

@@ -43,21 +43,18 @@ REFERENCE_NUDGE = 1.0
 BANK_ERROR_SCALE = math.radians(15.0)
 #: The distance from the target within which a canopy steering to it faces the wind [m].
 TARGET_RADIUS = 20.0
+#: A gliding canopy's angle of attack on its trim path [rad] (6°, within the 4-10° of parafoils
+#: at trim; Lingard, "Ram-air parachute design", AIAA Precision Aerial Delivery Seminar, 1995).
+TRIM_ANGLE_OF_ATTACK = math.radians(6.0)
 
 
 @jit(inline=True)
 def attitude_factor(path_angle, drag_area, lift_area):
-    """C_L over its trim value for a body at ``path_angle`` below the horizon [rad] (relative wind).
+    """A lifting jumper's C_L over its trim value at ``path_angle`` below the horizon [rad].
 
-    A wing rigged at a fixed attitude (a canopy hangs its pilot at a fixed angle of incidence)
-    meets the air at its trim angle of attack only on its trim path, atan(C_D / C_L); off it,
-    steeper (a canopy opening in a vertical relative wind, at a high angle of attack, stalled)
-    or shallower (zooming above its path, unloaded), it lifts less. skydyn takes
-    ``cos^2(path - trim path)``: 1 on the trim path, with zero slope there (the steady glide is
-    the polar's), and falling to sin^2 of the trim path angle (6 % for a 3:1 glide) in a
-    vertical relative wind, never negative. A stated model, not a measured lift curve: it keeps
-    the point mass from looping after an opening at speed (lift growing as V^2) and from being
-    pushed backward out of a vertical descent, and the glide settles on its polar.
+    ``cos^2(path - trim path)``, the trim path being atan(C_D / C_L): 1 on it with zero slope
+    (the steady glide is the polar's), less off it either way. A stated model: a wingsuit or a
+    tracking jumper flies actively, and nothing here is a measured lift curve.
     """
     off = path_angle - math.atan2(drag_area, lift_area)
     c = math.cos(off)
@@ -69,10 +66,21 @@ def canopy_lift(t, path_angle, qi, canopy_f, canopy_i, opened, stretch):
     """(lift area C_L S, drag area beyond the trim's [m^2], inflated fraction of the gliding
     canopies [-]) of the open canopies at ``path_angle`` below the horizon [rad].
 
-    Off its trim path a lifting canopy lifts less (:func:`attitude_factor`, ``cos^2`` of the
-    angle off the path) and drags more: its drag coefficient rises toward its value square to
-    the flow as ``sin^2`` of that angle, so that a canopy opening in a vertical relative wind
-    drags as the stalled wing it is, not as the gliding one it becomes.
+    A gliding canopy hangs its pilot at a fixed attitude, so it meets the air at its trim angle
+    of attack ``alpha_t`` only on its trim path atan(C_D / C_L), and at ``alpha = alpha_t + off``
+    when its path is ``off`` steeper. Its coefficients blend, with the weight ``w = cos^2(off)``,
+    the polar's trim values (attached flow) and a flat plate's (Hoerner, *Fluid-Dynamic Drag*,
+    1965, ch. 3: a normal force ``C_N`` on the plate, ``C_L = C_N sin(alpha) cos(alpha)``,
+    ``C_D = C_N sin^2(alpha)``, ``C_N`` the canopy's stalled drag coefficient)::
+
+        C_L = w C_L,t + (1 - w) C_N sin(alpha) cos(alpha)
+        C_D = w C_D,t + (1 - w) C_N sin^2(alpha)
+
+    On the trim path the glide is the polar's (and the blend's slope is zero there); a canopy
+    opening in a vertical relative wind drags as a stalled plate, and its normal force, tilted
+    forward with the nose-down chord, makes it dive out into flight rather than sink stalled; a
+    canopy zooming above its path lifts less. A stated model (a smooth stand-in for a measured
+    post-stall polar), with the trim angle of attack :data:`TRIM_ANGLE_OF_ATTACK`.
     """
     lift = 0.0
     extra = 0.0
@@ -82,11 +90,16 @@ def canopy_lift(t, path_angle, qi, canopy_f, canopy_i, opened, stretch):
         if canopy_i[c, L.CI_FLIES] == 0 and canopy_f[c, L.CF_LIFT_AREA] == 0.0:
             continue
         f = canopy_fraction(t, canopy_f, canopy_i, c, stretch)
-        area = canopy_f[c, L.CF_LIFT_AREA]
-        if area != 0.0:
-            factor = attitude_factor(path_angle, canopy_f[c, L.CF_DRAG_AREA], area)
-            lift += area * f * factor
-            extra += (canopy_f[c, L.CF_STALL_DRAG_AREA] - canopy_f[c, L.CF_DRAG_AREA]) * f * (1.0 - factor)
+        trim_lift = canopy_f[c, L.CF_LIFT_AREA]
+        if trim_lift != 0.0:
+            trim_drag = canopy_f[c, L.CF_DRAG_AREA]
+            normal = canopy_f[c, L.CF_STALL_DRAG_AREA]
+            off = path_angle - math.atan2(trim_drag, trim_lift)
+            w = math.cos(off) ** 2
+            alpha = TRIM_ANGLE_OF_ATTACK + off
+            sa, ca = math.sin(alpha), math.cos(alpha)
+            lift += f * (w * trim_lift + (1.0 - w) * normal * sa * ca)
+            extra += f * (1.0 - w) * (normal * sa * sa - trim_drag)
         if canopy_i[c, L.CI_FLIES] != 0 and f > flying:
             flying = f
     return lift, extra, flying
@@ -218,7 +231,9 @@ def flight_relaxation_rate(y, area, t, mach, rho, m):
         canopy_lift_area = 0.0
         for k in range(qi[L.QI_OPEN]):
             c = m[7][k]
-            canopy_lift_area += m[5][c, L.CF_LIFT_AREA]
+            # A blend of the trim's and a flat plate's: C_D S <= max(C_D,t S, C_N S), C_L S <=
+            # max(C_L,t S, C_N S / 2).
+            canopy_lift_area += max(m[5][c, L.CF_LIFT_AREA], 0.5 * m[5][c, L.CF_STALL_DRAG_AREA])
             area += max(m[5][c, L.CF_STALL_DRAG_AREA] - m[5][c, L.CF_DRAG_AREA], 0.0)
             if m[6][c, L.CI_FLIES] != 0:
                 flying = 1.0

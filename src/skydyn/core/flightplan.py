@@ -11,9 +11,11 @@ wingsuit, a tracking suit) holds its freefall heading:
 - ``STEER_FIXED``: the canopy's heading;
 - ``STEER_INTO_WIND``: facing the wind at the canopy's height (the fixed heading in calm air);
 - ``STEER_TARGET``: toward the target, facing the wind over it;
-- ``STEER_PATTERN``: toward the target above the downwind leg's height, then the downwind leg
-  (with the wind), base (90° from final, on the pattern's hand) and final (into the wind), the
-  legs entered at heights above ground (FLIGHT-REFERENCE.md §2: 1 000, 600 and 300 ft).
+- ``STEER_PATTERN``: above the downwind leg's height, toward the point the downwind leg starts
+  from (:func:`skydyn.models.flight.pattern_entry`: where the legs flown at the canopy's steady
+  glide through the wind end at the target); then the downwind leg (with the wind), base (90°
+  from final, on the pattern's hand) and final (to the target, which is into the wind), the legs
+  entered at heights above ground (FLIGHT-REFERENCE.md §2: 1 000, 600 and 300 ft).
 """
 
 from __future__ import annotations
@@ -93,6 +95,8 @@ def fix_command(h, jf, ji, m):
     if steering == L.STEER_INTO_WIND:
         qi[L.QI_COMMAND] = L.COMMAND_WIND
         return -np.inf
+    q[L.Q_TARGET_EAST] = jf[L.JF_TARGET_EAST]
+    q[L.Q_TARGET_NORTH] = jf[L.JF_TARGET_NORTH]
     if steering == L.STEER_TARGET:
         qi[L.QI_COMMAND] = L.COMMAND_TARGET
         return -np.inf
@@ -100,7 +104,10 @@ def fix_command(h, jf, ji, m):
     height = h - ground - L.ON_BREAKPOINT
     qi[L.QI_COMMAND] = L.COMMAND_WIND
     if height > jf[L.JF_DOWNWIND_HEIGHT]:
+        # Holding toward the downwind leg's start, from which the legs end at the target.
         qi[L.QI_COMMAND] = L.COMMAND_TARGET
+        q[L.Q_TARGET_EAST] = jf[L.JF_ENTRY_EAST]
+        q[L.Q_TARGET_NORTH] = jf[L.JF_ENTRY_NORTH]
         return ground + jf[L.JF_DOWNWIND_HEIGHT]
     if height > jf[L.JF_BASE_HEIGHT]:
         q[L.Q_COMMAND_ANGLE] = math.pi
@@ -108,6 +115,7 @@ def fix_command(h, jf, ji, m):
     if height > jf[L.JF_FINAL_HEIGHT]:
         q[L.Q_COMMAND_ANGLE] = jf[L.JF_HAND] * 0.5 * math.pi
         return ground + jf[L.JF_FINAL_HEIGHT]
+    qi[L.QI_COMMAND] = L.COMMAND_TARGET  # final: at the target, facing the wind over it
     return -np.inf
 
 

@@ -65,7 +65,9 @@ JF_BASE_HEIGHT = 25
 JF_FINAL_HEIGHT = 26
 JF_BANK = 27  # the largest bank angle a turn is flown at [rad]
 JF_HAND = 28  # +1: a left-hand pattern (left turns), -1: right-hand
-N_JF = 29
+JF_ENTRY_EAST = 29  # where the pattern's downwind leg starts [m] (skydyn.models.flight.pattern_entry)
+JF_ENTRY_NORTH = 30
+N_JF = 31
 
 # --- per jump, integers ---------------------------------------------------------------------------
 JI_AIR = 0  # row of the atmosphere pool

@@ -25,6 +25,8 @@ from numpy.typing import NDArray
 
 from ..models.aerodynamics import MachTable
 from ..models.atmosphere import AirModel, Atmosphere
+from ..models.flight import pattern_entry
+from ..models.polar import steady_glide
 from . import layout as L
 from .cells import cached_cells
 
@@ -306,6 +308,28 @@ def _pack_horizontal(scenario: Any, jf: NDArray[np.float64], ji: NDArray[np.int6
     jf[L.JF_BANK] = math.radians(steering.bank)
     jf[L.JF_HAND] = 1.0 if steering.hand == "left" else -1.0
     ji[L.JI_STEERING] = L.STEERING_NAMES.index(steering.mode)
+    jf[L.JF_ENTRY_EAST], jf[L.JF_ENTRY_NORTH] = _pattern_entry(scenario)
+
+
+def _pattern_entry(scenario: Any) -> tuple[float, float]:
+    """The pattern's downwind-leg start for the first gliding canopy's steady glide near the ground."""
+    flying = [c for c in scenario.canopies if c.lift_area > 0.0]
+    if scenario.steering.mode != "pattern" or not flying:
+        return scenario.landing_target
+    canopy = flying[0]
+    ground = scenario.ground_altitude
+    density = float(scenario.air.density(ground + scenario.steering.downwind_height / 2))
+    weight = scenario.jumper.mass * scenario.gravity_at(ground)
+    glide = steady_glide(weight, density, canopy.lift_area, canopy.drag_area)
+    return pattern_entry(
+        scenario.landing_target,
+        scenario.steering,
+        scenario.wind.at,
+        ground,
+        glide.forward_speed,
+        glide.sink_rate,
+        scenario.steering.heading,
+    )
 
 
 def _pack_canopies(

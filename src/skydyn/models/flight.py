@@ -10,12 +10,13 @@ north in a local frame over a flat Earth (:mod:`skydyn.core.flight`).
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from ..checks import ParameterError, check_range
 from ..constants import FOOT
 
-__all__ = ["STEERING_MODES", "Aircraft", "Steering"]
+__all__ = ["STEERING_MODES", "Aircraft", "Steering", "pattern_entry"]
 
 #: Ways of flying a canopy with lift (:class:`Steering`).
 STEERING_MODES = ("heading", "into_wind", "target", "pattern")
@@ -111,3 +112,43 @@ class Steering:
         check_range("airspeed", airspeed, 0.0, 150.0, "m/s", low_open=True)
         bank = math.degrees(math.atan(math.radians(turn_rate) * airspeed / 9.80665))
         return cls(bank=bank, **options)  # type: ignore[arg-type]
+
+
+def pattern_entry(
+    target: tuple[float, float],
+    steering: Steering,
+    wind_at: Callable[[float], tuple[float, float]],
+    ground: float,
+    forward_speed: float,
+    sink_rate: float,
+    fallback_heading: float,
+) -> tuple[float, float]:
+    """Where a landing pattern's downwind leg starts [m east, north], for its legs to end at ``target``.
+
+    Each leg is flown for its height over ``sink_rate`` [m/s] at ``forward_speed`` [m/s] through
+    the air (the canopy's steady glide), on its heading — downwind, base (90° on the pattern's
+    hand), final (into the wind) — drifting with the wind at the leg's middle height
+    (``wind_at(altitude) -> (east, north)``; ``ground`` [m MSL]). In calm air "into the wind" is
+    ``fallback_heading`` [deg]. Returns ``target`` less the legs' displacements.
+    """
+    hand = 1.0 if steering.hand == "left" else -1.0
+    legs = (
+        (steering.downwind_height, steering.base_height, math.pi),
+        (steering.base_height, steering.final_height, hand * 0.5 * math.pi),
+        (steering.final_height, 0.0, 0.0),
+    )
+    east, north = target
+    for top, bottom, angle in legs:
+        we, wn = wind_at(ground + 0.5 * (top + bottom))
+        speed = math.hypot(we, wn)
+        into = (-we / speed, -wn / speed) if speed > 0.0 else _unit(fallback_heading)
+        ca, sa = math.cos(angle), math.sin(angle)
+        he, hn = into[0] * ca + into[1] * sa, -into[0] * sa + into[1] * ca  # clockwise by angle
+        duration = (top - bottom) / sink_rate
+        east -= (forward_speed * he + we) * duration
+        north -= (forward_speed * hn + wn) * duration
+    return east, north
+
+
+def _unit(heading: float) -> tuple[float, float]:
+    return math.sin(math.radians(heading)), math.cos(math.radians(heading))

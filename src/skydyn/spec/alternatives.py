@@ -16,6 +16,7 @@ __all__ = ["ALTERNATIVES", "REPLACED", "check_alternatives", "merge"]
 ALTERNATIVES: tuple[tuple[str, tuple[tuple[str, ...], ...]], ...] = (
     ("the freefall drag", (("terminal_speed",), ("drag_area",), ("cd", "area"))),
     ("the main canopy's size", (("wing_loading",), ("canopy_area",))),
+    ("the main canopy's drag", (("canopy_cd",), ("canopy_kind",))),
     (
         "the drogue's deployment",
         (("drogue_deploy_time",), ("drogue_deploy_altitude",), ("drogue_deploy_speed",)),
