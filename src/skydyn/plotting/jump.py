@@ -104,10 +104,14 @@ def _mark_max_speed(ax: Axes, result: JumpResult, color: str | None = None) -> N
 
 
 def figure_jump(result: JumpResult, title: str | None = None, units: str = "si") -> Figure:
-    """Altitude, speed and acceleration [g] against time, events marked, in ``units`` (si or imperial)."""
+    """Altitude, speed and acceleration [g] against time, events marked, in ``units`` (si or imperial);
+    a jump that moves horizontally gets the plan view of :func:`skydyn.plotting.plan.plan_figure`."""
     from ..io.units import convert_si, unit_label
+    from .plan import plan_figure
 
-    figure, (ax_h, ax_v, ax_a) = _new_figure(3, 2.6)
+    figure, (ax_h, ax_v, ax_a) = (
+        plan_figure(result, units) if result.scenario.horizontal else _new_figure(3, 2.6)
+    )
     altitude = convert_si(result.altitude, "length", units)
     speed = convert_si(result.speed, "speed", units)
     ax_h.plot(result.time, altitude, color="C0")
