@@ -74,6 +74,12 @@ def add_parser(subparsers: Any) -> None:
         default="exact",
         help="the atmosphere's density formula, or cubic cells fitted to it within 1e-10 (faster)",
     )
+    study.add_argument(
+        "--within",
+        metavar="DISTANCE",
+        help="on a jump that moves horizontally, report the probability of landing within DISTANCE "
+        "of the target, e.g. 100m or 300ft; a bare number is in the units of --units (default 50 m)",
+    )
     run_on = parser.add_argument_group("where it runs")
     run_on.add_argument("--workers", type=int, metavar="N", help="local worker threads (default: every core)")
     run_on.add_argument(
@@ -123,6 +129,17 @@ def _thresholds(items: list[str], system: str) -> dict[str, float]:
         name = name.strip().replace("-", "_")
         thresholds[name] = parse_threshold(name, value.strip(), system)
     return thresholds
+
+
+def _within(text: str | None, system: str) -> float:
+    """The --within distance [m]: a bare number in the units of ``system``; default 50 m."""
+    from ..io.scenario_file import in_units
+    from ..io.units import parse_quantity
+    from ..studies.montecarlo.landing import DEFAULT_WITHIN
+
+    if text is None:
+        return DEFAULT_WITHIN
+    return parse_quantity("--within", in_units(text, "length", system), "length")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -192,6 +209,7 @@ def _run(args: argparse.Namespace) -> int:
         client=args.scheduler,
         progress=not args.no_progress and sys.stderr.isatty(),
         density=args.density,
+        within=_within(args.within, args.units),
     )
     warn("montecarlo", spec.warnings())
     if args.json:
@@ -207,6 +225,7 @@ def _run(args: argparse.Namespace) -> int:
 
         owned = ["montecarlo.txt", "montecarlo.json"]
         owned += [f"{name}-{kind}.png" for name in OUTPUTS for kind in ("histogram", "ecdf")]
+        owned.append("landing-scatter.png")
         with atomic_folder(args.out, owned) as out:
             atomic_write(out / "montecarlo.txt", result.table(args.units, width=80) + "\n")
             atomic_write(out / "montecarlo.json", json.dumps(result.to_dict(), indent=1) + "\n")

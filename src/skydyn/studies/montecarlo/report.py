@@ -18,6 +18,7 @@ from ...io.units import DIMENSIONS, convert_si, unit_label
 from ...spec import FIELDS, JumpSpec
 from ...summary import SUMMARY_FIELDS
 from .distributions import Distribution
+from .landing import LandingScatter, landing_lines
 from .outputs import INPUT, OUTPUTS, SUMMARY_UNITS
 from .statistics import Exceedance, Percentile
 
@@ -115,6 +116,9 @@ class MonteCarloResult:
         For each threshold, P(outcome > threshold) with its 95 % Wilson interval.
     runtime : float
         Wall time of the study [s].
+    landing : LandingScatter or None
+        The landing points' ellipses and the probability of landing near the target, when the
+        samples move horizontally (see :mod:`.landing`).
     """
 
     base: JumpSpec
@@ -124,6 +128,7 @@ class MonteCarloResult:
     percentiles: dict[str, list[Percentile]]
     exceedance: dict[str, Exceedance]
     runtime: float
+    landing: LandingScatter | None = None
 
     @property
     def size(self) -> int:
@@ -198,6 +203,7 @@ class MonteCarloResult:
                 }
                 for name, e in self.exceedance.items()
             },
+            **({"landing": self.landing.to_dict()} if self.landing is not None else {}),
         }
 
     def table(self, system: str = "si", width: int | None = None) -> str:
@@ -260,6 +266,8 @@ class MonteCarloResult:
                 else:
                     lines += [line, f"  {'':<{head_width}}{'':>12}   {tail}"]
             lines.append("  (Wilson score intervals)")
+        if self.landing is not None:
+            lines += ["", *landing_lines(self.landing, system)]
         return "\n".join(lines)
 
     def plots(self, out_dir: str | Path, system: str = "si") -> list[Path]:

@@ -23,9 +23,10 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ...checks import ParameterError, shown_number
+from ...checks import ParameterError, check_range, shown_number
 from ...spec import JumpSpec
 from .distributions import Distribution, check_support
+from .landing import DEFAULT_WITHIN, MAX_WITHIN, LandingScatter, landing_scatter
 from .outputs import INPUT, OUTPUTS, SUMMARY_UNITS
 from .report import MonteCarloResult
 from .settings import MAX_SAMPLES, parse_threshold
@@ -186,6 +187,7 @@ def run_montecarlo(
     *,
     density: str = "exact",
     chunk_size: int | None = None,
+    within: float = DEFAULT_WITHIN,
 ) -> MonteCarloResult:
     """Run a Monte Carlo study of ``base`` with ``distributions`` on its fields.
 
@@ -212,6 +214,9 @@ def run_montecarlo(
         See :func:`skydyn.engine.simulate_table`.
     chunk_size : int, optional
         Samples per unit of work, rounded up to whole blocks of :data:`BLOCK`.
+    within : float
+        For a jump whose samples move horizontally, the distance from the target [m] whose
+        probability of landing within is reported (see :mod:`.landing`); default 50 m.
 
     Returns
     -------
@@ -228,6 +233,7 @@ def run_montecarlo(
 
     start_time = time.perf_counter()
     distributions, limits, client = _checked(base, distributions, samples, seed, thresholds, client, density)
+    check_range("within", within, 0.0, MAX_WITHIN, "m", low_open=True)  # before any jump runs
     n_blocks = math.ceil(samples / BLOCK)
     per_task = _blocks_per_task(n_blocks, workers, client, chunk_size)
     tasks = (
@@ -246,6 +252,16 @@ def run_montecarlo(
     columns["status"] = np.where(codes == 0, "landed", "time_limit")
     percentiles = {name: _percentiles(columns[name]) for name in OUTPUTS}
     exceedance = {name: _exceedance(columns[name], limit) for name, limit in limits.items()}
+    landing = _landing(base, columns, within)
     return MonteCarloResult(
-        base, distributions, seed, columns, percentiles, exceedance, time.perf_counter() - start_time
+        base, distributions, seed, columns, percentiles, exceedance, time.perf_counter() - start_time, landing
     )
+
+
+def _landing(base: JumpSpec, columns: Mapping[str, NDArray[Any]], within: float) -> LandingScatter | None:
+    """The landing scatter, when any sample moved horizontally (a drift above zero), else None."""
+    drift = np.nan_to_num(columns["freefall_drift"]) + np.nan_to_num(columns["canopy_drift"])
+    if not np.any(drift > 0.0):
+        return None
+    target = base.to_scenario().landing_target
+    return landing_scatter(columns["landing_east"], columns["landing_north"], target, within)
