@@ -9,7 +9,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from ..checks import check_range
+from ..checks import ParameterError, check_range
 from ..io.files import atomic_folder, atomic_write
 from ..io.scenario_file import in_units
 from ..io.units import parse_quantity
@@ -77,6 +77,7 @@ def add_parser(subparsers: Any) -> None:
     output.add_argument(
         "--out", metavar="DIR", help="write summary.txt, summary.json, series.csv and jump.png into DIR"
     )
+    add_compare_option(output)
     limits = parser.add_argument_group("warnings", "a warning is printed for a result beyond these")
     limits.add_argument(
         "--hard-landing-speed",
@@ -132,6 +133,7 @@ def run(args: argparse.Namespace) -> int:
     args.resolved_units = unit_system(args, document)
     check_outputs(args, files=("csv", "plot"), folders=("out",))  # before running
     limits = limits_from_args(args)
+    log = read_compare_log(args)  # --compare LOG: read before the jump runs
     result = spec.simulate()
     notes = jump_notes(result, args.units, limits, scenario=True)
     warn("simulate", [note.message for note in notes])
@@ -148,6 +150,7 @@ def run(args: argparse.Namespace) -> int:
     malfunction = spec.malfunction_text(args.units)
     said = [malfunction] if malfunction else []
     text = summary_text(result, args.units, echoed, said) if not args.json or args.out else ""
+    comparison, text = compare_with_log(args, result, log, data, text)  # data["compare"], its table
     print(json.dumps(data) if args.json else text)
     if args.csv:
         atomic_write(args.csv, result.csv_text(args.csv_units))
@@ -158,7 +161,9 @@ def run(args: argparse.Namespace) -> int:
         source = Path(args.scenario).name if args.scenario else args.preset
         figure = figure_jump(result, jump_title(result, args.units, source), units=args.units)
         if args.plot:
-            save_figure(figure, args.plot)
+            save_figure(
+                figure if comparison is None else comparison_figure(comparison, result, args), args.plot
+            )
             wrote(args, args.plot)
     if args.out:
         with atomic_folder(args.out, OUT_FILES) as out:
@@ -173,3 +178,55 @@ def run(args: argparse.Namespace) -> int:
 def wrote(args: argparse.Namespace, path: str, what: str = "") -> None:
     """Say what was written: on stdout, or on stderr when stdout carries --json."""
     print(f"wrote {path}" + (f" ({what})" if what else ""), file=sys.stderr if args.json else sys.stdout)
+
+
+# --compare LOG: the simulation beside a FlySight log (skydyn.logs.compare).
+
+
+def add_compare_option(group: Any) -> None:
+    """The --compare option, in the output group."""
+    group.add_argument(
+        "--compare",
+        metavar="LOG",
+        help="compare with a FlySight log (FlySight 1 CSV or FlySight 2 TRACK.CSV), aligned at its exit "
+        "and ground: the events side by side and the residuals by phase; --json gets a 'compare' "
+        "block and --plot overlays the two",
+    )
+
+
+def read_compare_log(args: argparse.Namespace) -> Any:
+    """The --compare log's track and events, or None without the option (a bad log: one line)."""
+    if getattr(args, "compare", None) is None:
+        return None
+    from ..logs import find_events, read_track
+
+    try:
+        track = read_track(args.compare)
+    except OSError as error:
+        raise ParameterError(f"--compare {args.compare}: {error.strerror or error}") from None
+    events = find_events(track)
+    if events.exit_time is None:
+        reason = events.notes[0] if events.notes else "no freefall"
+        raise ParameterError(f"--compare {args.compare}: no exit in the log ({reason}); nothing to align to")
+    return track, events
+
+
+def compare_with_log(
+    args: argparse.Namespace, result: Any, log: Any, data: dict[str, Any], text: str
+) -> tuple[Any, str]:
+    """The comparison with the --compare log (None without one), put into ``data["compare"]``;
+    ``text`` with the comparison's table after it."""
+    if log is None:
+        return None, text
+    from ..logs.compare import compare_jump, comparison_text
+
+    comparison = compare_jump(result, *log)
+    data["compare"] = comparison.to_dict()
+    return comparison, (text + "\n\n" + comparison_text(comparison, args.units)) if text else text
+
+
+def comparison_figure(comparison: Any, result: Any, args: argparse.Namespace) -> Any:
+    """The overlay of the simulation on the --compare log."""
+    from ..plotting.compare import figure_compare
+
+    return figure_compare(comparison, result, args.units)

@@ -1,7 +1,8 @@
 """A simulated jump written as a FlySight log, with GPS-like noise: the closed loop's input.
 
 The vertical motion is a skydyn :class:`~skydyn.JumpResult` (altitude and downward speed), the
-horizontal one a constant ground velocity (a drift with the wind); a few seconds in the aircraft
+horizontal one the jump's own ground track when it moves horizontally, plus a constant ground
+velocity (a drift with the wind); a few seconds in the aircraft
 before the exit (level, at the exit altitude) and on the ground after the landing frame the jump,
 as in a real log. The noise, drawn from a seeded :class:`numpy.random.Generator`: white noise of
 standard deviation ``speed_noise`` on each velocity component (a u-blox receiver's Doppler
@@ -61,7 +62,7 @@ def flysight_text(
     Parameters
     ----------
     result : JumpResult
-        The simulated jump (vertical).
+        The simulated jump.
     version : {1, 2}
         FlySight 1 (default 5 Hz) or FlySight 2 (default 10 Hz).
     rate : float, optional
@@ -71,7 +72,7 @@ def flysight_text(
     speed_noise, height_noise, position_noise : float
         Standard deviations of the velocity [m/s], height [m] and horizontal position [m] noise.
     ground_velocity : (float, float)
-        Constant north and east ground velocity [m/s].
+        Constant north and east ground velocity [m/s], added to the jump's own.
     latitude, longitude : float
         Where the exit is [deg].
     before, after : float
@@ -118,6 +119,12 @@ def _samples(
     v_east = np.where(t <= end, ground_velocity[1], 0.0)
     north = np.cumsum(v_north) / rate + _gauss_markov(rng, n, 1.0 / rate, position_noise)
     east = np.cumsum(v_east) / rate + _gauss_markov(rng, n, 1.0 / rate, position_noise)
+    if result.scenario.horizontal:  # the jump's own ground track, on top of any added drift
+        flying = (t >= 0.0) & (t <= end)
+        v_north = v_north + np.where(flying, np.interp(t, result.time, result.north_speed), 0.0)
+        v_east = v_east + np.where(flying, np.interp(t, result.time, result.east_speed), 0.0)
+        north = north + np.interp(t, result.time, result.north)
+        east = east + np.interp(t, result.time, result.east)
     height = np.interp(t, result.time, result.altitude) + _gauss_markov(rng, n, 1.0 / rate, height_noise)
     velocity = np.stack([v_north, v_east, down]) + rng.normal(0.0, speed_noise, (3, n))
     return {
