@@ -135,3 +135,19 @@ def test_the_landing_figure_draws_both_ellipses_and_the_circle():
     labels = [patch.get_label() for patch in ax.patches]
     assert labels[:2] == ["50 % ellipse", "95 % ellipse"] and labels[2].startswith("within 50 m")
     assert ax.patches[1].width == pytest.approx(2 * study.landing.ellipses[1].semi_major)
+
+
+def test_a_wind_speed_and_direction_drawn_together_from_a_calm_base():
+    """Neither field alone makes a wind; drawn together they do, and the samples land downwind."""
+    calm = JumpSpec(exit_altitude=2500.0, deploy_altitude=1000.0)
+    winds = [
+        Distribution.uniform("wind_speed", 5.0, 10.0),
+        Distribution.uniform("wind_direction", 200.0, 220.0),
+    ]
+    study = run_montecarlo(calm, winds, samples=16, seed=1, workers=1)
+    assert study.landing is not None
+    east, north = study.landing.mean
+    # the wind blows from 200-220°, so toward 20-40°: the mean landing lies within that sector
+    assert 20.0 <= math.degrees(math.atan2(east, north)) <= 40.0
+    with pytest.raises(ValueError, match="wind_speed alone does not give a wind"):
+        run_montecarlo(calm, winds[:1], samples=4, seed=1, workers=1)

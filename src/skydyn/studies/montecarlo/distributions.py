@@ -289,15 +289,18 @@ def check_support(base: JumpSpec, distributions: Sequence[Distribution]) -> None
     """Raise, before any jump runs, if a distribution can draw a value outside its field's valid range.
 
     Each end of the support (an unbounded tail :data:`TAIL_SDS` standard deviations out) is
-    tried in ``base``; the message names the truncated form to use instead.
+    tried in ``base``, and where that fails in ``base`` with the other distributions' typical
+    values (fields that only mean something together, a wind's speed and direction from a calm
+    base); the message names the truncated form to use instead.
     """
+    typical = {d.field: d.typical() for d in distributions}
     for d in distributions:
         unit = field_unit(d.field)
         for value, reached in _support(d):
             try:
                 if not math.isfinite(value):
                     raise ParameterError(f"{d.field} = {value!r} is not a finite number")
-                base.replace(**{d.field: value}).to_scenario()
+                _try_value(base, d.field, value, typical)
             except (ValueError, OSError) as error:
                 if d.kind in ("normal", "lognormal", "truncnormal"):
                     mean = d.typical()
@@ -312,6 +315,22 @@ def check_support(base: JumpSpec, distributions: Sequence[Distribution]) -> None
                     f"montecarlo.{d.field} = {d.describe()} can draw {value:.6g} {unit} ({reached}), "
                     f"where {error}{hint}"
                 ) from None
+
+
+def _try_value(base: JumpSpec, name: str, value: float, typical: dict[str, float]) -> None:
+    """Build ``base`` with ``name = value`` (else with the others typical too); raise the first error."""
+    try:
+        base.replace(**{name: value}).to_scenario()
+    except (ValueError, OSError):
+        if len(typical) < 2:
+            raise
+        try:
+            base.replace(**{**typical, name: value}).to_scenario()
+        except (ValueError, OSError):
+            pass
+        else:
+            return
+        raise
 
 
 def suggest(name: str) -> str:
