@@ -1,0 +1,250 @@
+"""Each group kind's flight relative to its exit point: its opening point and the footprint its
+canopy can reach, from one batch of simulations per kind.
+
+In a horizontally uniform wind field (the wind a function of altitude only, over a flat Earth) a
+jump's trajectory relative to its exit point does not depend on where the exit is: the equations of
+motion hold no position. So one freefall per kind gives its opening point relative to any exit, and
+a ring of canopy flights from that opening, each holding one heading, gives the points it can reach:
+a canopy whose airspeed depends on altitude alone arrives at the opening point plus the wind's
+drift plus its air-relative path, whose horizontal extent is a disc swept by the heading; mixing
+headings reaches the inside of the ring, so the reachable area is the convex hull of the ring's
+arrival points (turns cost height, so it is a little smaller: the reach margin covers it).
+
+The canopy flights end at ``arrival_height`` above the ground (by default 1 000 ft, the downwind
+leg's entry: FLIGHT-REFERENCE.md §2), run as jumps whose ground is raised to that height: a canopy
+"reaches" the target when it can be over it with the height to fly a landing pattern.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from ...checks import ParameterError
+from ...engine.batch import simulate_table
+from ...models.atmosphere import Atmosphere
+from ...models.flight import Aircraft, Steering
+from ...models.polar import steady_glide
+from ...models.wind import WindProfile
+from ...scenario import Scenario
+from .groups import GroupKind
+
+__all__ = ["KindFlight", "aircraft_on_track", "convex_hull", "fly_kinds", "unit"]
+
+#: Standard gravity [m/s^2] (3rd CGPM, 1901): the jumps' gravity.
+GRAVITY = 9.80665
+
+Point = tuple[float, float]
+
+
+def unit(heading: float) -> Point:
+    """The (east, north) unit vector of a heading [deg true]."""
+    angle = math.radians(heading)
+    return math.sin(angle), math.cos(angle)
+
+
+def aircraft_on_track(airspeed: float, track: float, wind: Point) -> tuple[Aircraft, float]:
+    """The aircraft crabbing into ``wind`` (east, north) [m/s] to fly the ground ``track`` [deg];
+    with its ground speed along the track [m/s].
+
+    Its air velocity a and the wind sum to the ground velocity V d: |a| = airspeed, so
+    V = w.d + sqrt(airspeed^2 - (w.n)^2) with n the track's normal.
+    """
+    d = unit(track)
+    along = wind[0] * d[0] + wind[1] * d[1]
+    across = wind[0] * d[1] - wind[1] * d[0]
+    if airspeed <= abs(across):
+        raise ParameterError(
+            f"aircraft_speed = {airspeed:g} m/s is outside the valid range: it must exceed the "
+            f"crosswind on the jump run at exit ({abs(across):.1f} m/s) to hold the track {track:g} deg"
+        )
+    ground = along + math.sqrt(airspeed**2 - across**2)
+    if ground <= 0.0:
+        raise ParameterError(
+            f"aircraft_speed = {airspeed:g} m/s is outside the valid range: the headwind on the jump "
+            f"run at exit ({-along:.1f} m/s) stops the aircraft over the ground"
+        )
+    air_east, air_north = ground * d[0] - wind[0], ground * d[1] - wind[1]
+    heading = math.degrees(math.atan2(air_east, air_north)) % 360.0
+    return Aircraft(airspeed, round(heading, 9) % 360.0), ground
+
+
+def convex_hull(points: Sequence[Point]) -> tuple[Point, ...]:
+    """The convex hull of ``points``, counter-clockwise (Andrew's monotone chain)."""
+    ordered = sorted(set(points))
+    if len(ordered) < 3:
+        return tuple(ordered)
+
+    def cross(o: Point, a: Point, b: Point) -> float:
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+    lower: list[Point] = []
+    upper: list[Point] = []
+    for p in ordered:
+        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0.0:
+            lower.pop()
+        lower.append(p)
+    for p in reversed(ordered):
+        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0.0:
+            upper.pop()
+        upper.append(p)
+    return tuple(lower[:-1] + upper[:-1])
+
+
+@dataclass(frozen=True)
+class KindFlight:
+    """A group kind's jump relative to its exit point (positions [m] east and north)."""
+
+    kind: GroupKind
+    opening: Point
+    """The opening point (the main's deployment) less the exit point [m]."""
+    opening_time: float
+    """Time from exit to the main's deployment [s]."""
+    opening_altitude: float
+    """Altitude of the deployment [m MSL]."""
+    footprint: tuple[Point, ...]
+    """The reachable area at the arrival height: its convex hull, less the opening point [m]."""
+    arrivals: tuple[Point, ...]
+    """The arrival points of the ring's headings, less the opening point [m]."""
+    canopy_speed: float
+    """The main's steady forward airspeed at the opening altitude [m/s]."""
+    canopy_sink: float
+    """The main's steady sink rate there [m/s]."""
+    canopy_time: float
+    """The longest time from deployment to the arrival height in the ring [s]."""
+
+    def reach_margin(self, target_from_opening: Point) -> float:
+        """How far inside the footprint a point lies (the opening to it) [m]; negative outside."""
+        return polygon_margin(self.footprint, target_from_opening)
+
+
+def polygon_margin(polygon: Sequence[Point], point: Point) -> float:
+    """The distance from ``point`` to the edges of a counter-clockwise convex ``polygon`` [m],
+    negative outside (then by its farthest edge line: at most the distance to the polygon)."""
+    margins = []
+    for (e0, n0), (e1, n1) in zip(polygon, (*polygon[1:], polygon[0]), strict=True):
+        length = math.hypot(e1 - e0, n1 - n0)
+        outward = ((n1 - n0) / length, -(e1 - e0) / length)
+        margins.append(-(outward[0] * (point[0] - e0) + outward[1] * (point[1] - n0)))
+    return min(margins)
+
+
+def line_window(polygon: Sequence[Point], start: Point, direction: Point, margin: float) -> Point | None:
+    """The interval of s for which ``start - s direction`` lies ``margin`` [m] inside ``polygon``
+    (the inner parallel body of a convex polygon is its edge half-planes moved in); None if empty."""
+    low, high = -math.inf, math.inf
+    for (e0, n0), (e1, n1) in zip(polygon, (*polygon[1:], polygon[0]), strict=True):
+        length = math.hypot(e1 - e0, n1 - n0)
+        nu = ((n1 - n0) / length, -(e1 - e0) / length)
+        slope = -(nu[0] * direction[0] + nu[1] * direction[1])
+        room = -margin - (nu[0] * (start[0] - e0) + nu[1] * (start[1] - n0))
+        if abs(slope) < 1e-12:
+            if room < 0.0:
+                return None
+        elif slope > 0.0:
+            high = min(high, room / slope)
+        else:
+            low = max(low, room / slope)
+    return (low, high) if low <= high else None
+
+
+def _scenario(
+    kind: GroupKind,
+    heading: float,
+    track: float,
+    common: dict[str, object],
+    ground: float,
+    arrival: float,
+) -> Scenario:
+    steering = Steering(
+        mode="heading", heading=heading, freefall_heading=(track + kind.heading_offset) % 360.0
+    )
+    return Scenario(
+        jumper=kind.jumper,
+        canopies=kind.canopies(ground),
+        ground_altitude=ground + arrival,
+        steering=steering,
+        **common,  # type: ignore[arg-type]
+    )
+
+
+def fly_kinds(
+    kinds: Sequence[GroupKind],
+    *,
+    wind: WindProfile,
+    atmosphere: Atmosphere,
+    exit_altitude: float,
+    ground_altitude: float,
+    aircraft: Aircraft,
+    track: float,
+    arrival_height: float,
+    headings: int = 16,
+    dt: float = 0.05,
+) -> dict[str, KindFlight]:
+    """Each kind's :class:`KindFlight`, from one batch of ``headings`` jumps per kind.
+
+    ``exit_altitude`` and ``ground_altitude`` [m MSL]; ``track`` the jump run's ground track [deg];
+    ``arrival_height`` [m above ground] where the canopy flights end.
+    """
+    unique = list({kind.name: kind for kind in kinds}.values())
+    for kind in unique:
+        if kind.opening_height <= arrival_height:
+            raise ParameterError(
+                f"arrival height = {arrival_height:g} m is outside the valid range: it must be below "
+                f"the {kind.name} opening height ({kind.opening_height:g} m above ground)"
+            )
+        if ground_altitude + kind.opening_height >= exit_altitude:
+            raise ParameterError(
+                f"exit_altitude = {exit_altitude:g} m is below the {kind.name} opening "
+                f"({ground_altitude + kind.opening_height:g} m); give a higher exit"
+            )
+    common = {
+        "exit_altitude": exit_altitude,
+        "atmosphere": atmosphere,
+        "gravity": GRAVITY,
+        "wind": wind,
+        "aircraft": aircraft,
+    }
+    ring = [360.0 * k / headings for k in range(headings)]
+    scenarios = [
+        _scenario(kind, heading, track, common, ground_altitude, arrival_height)
+        for kind in unique
+        for heading in ring
+    ]
+    table = simulate_table(scenarios, dt=dt)
+    if np.any(table["status"] != 0):
+        bad = int(np.flatnonzero(table["status"] != 0)[0])
+        raise ParameterError(
+            f"the {unique[bad // headings].name} canopy did not reach the arrival height in the time limit"
+        )
+    return {
+        kind.name: _flight(kind, table[i * headings : (i + 1) * headings], atmosphere)
+        for i, kind in enumerate(unique)
+    }
+
+
+def _flight(kind: GroupKind, rows: np.ndarray, atmosphere: Atmosphere) -> KindFlight:
+    opening = (float(rows["opening_east"][0]), float(rows["opening_north"][0]))
+    arrivals = tuple(
+        (float(e) - opening[0], float(n) - opening[1])
+        for e, n in zip(rows["landing_east"], rows["landing_north"], strict=True)
+    )
+    altitude = float(rows["deploy_altitude"][0])
+    main = kind.canopies(0.0)[-1]
+    glide = steady_glide(
+        kind.jumper.mass * GRAVITY, float(atmosphere.density(altitude)), main.lift_area, main.drag_area
+    )
+    return KindFlight(
+        kind=kind,
+        opening=opening,
+        opening_time=float(rows["deploy_time"][0]),
+        opening_altitude=altitude,
+        footprint=convex_hull(arrivals),
+        arrivals=arrivals,
+        canopy_speed=glide.forward_speed,
+        canopy_sink=glide.sink_rate,
+        canopy_time=float(np.max(rows["canopy_time"])),
+    )

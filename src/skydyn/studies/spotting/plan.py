@@ -1,0 +1,453 @@
+"""The spot: where each group on a load exits along the jump run, opens and can still reach the
+target; the green and red lights; the exit intervals for the separation required at opening.
+
+Positions are metres east and north of the target, over a flat Earth, in a wind that depends on
+altitude only. The jump run is a ground track through the point ``offset`` metres to the right of
+the target; an exit point is the distance ``s`` along it from there (negative before it). With
+each kind's flight relative to its exit (:mod:`.flights`), everything else is vector arithmetic:
+
+- opening point = exit point + the kind's opening offset;
+- a group reaches the target from ``s`` when the target lies ``margin`` inside the footprint
+  around its opening point: an interval of ``s`` (its window), since the footprint is convex;
+- green light = the first exit point from which every group reaches, red light = the last
+  (the common window);
+- the exit interval for a separation D at opening: the previous group's canopy, flying along the
+  run (the critical case, after sf-jumprun and S. Geens' APF thesis "Exit Separation"), moves at
+  v = its forward airspeed + the wind along the run at its opening height; the aircraft at its
+  ground speed V. Groups of one kind are D / (V - v) apart in time, and the general case adds the
+  difference of their opening offsets and times. A relative speed V - v under 15 m/s is warned
+  of; at or below 5 m/s no separation is usable (sf-jumprun's limits, FLIGHT-REFERENCE.md §1).
+
+The first group exits at the green light, the others one interval after the one before.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from ...checks import ParameterError, check_range
+from ...constants import FOOT
+from ...models.atmosphere import Atmosphere, get_atmosphere
+from ...models.wind import WindProfile, wind_report
+from ...spec.flight import mean_wind
+from .flights import KindFlight, aircraft_on_track, fly_kinds, line_window, unit
+from .groups import Group
+
+__all__ = ["GroupSpot", "SpotPlan", "SpotWarning", "plan_spot", "exit_interval"]
+
+#: USPA guidance (via skydiveschool.org; FLIGHT-REFERENCE.md §1): ground separation at opening
+#: between solo jumpers, and between small groups [m].
+SOLO_SEPARATION = 1000 * FOOT
+GROUP_SEPARATION = 1500 * FOOT
+#: sf-jumprun's relative speeds [m/s]: below the first, separation times get long; at or below the
+#: second, no usable separation exists.
+LOW_RELATIVE_SPEED = 15.0
+MIN_RELATIVE_SPEED = 5.0
+
+
+@dataclass(frozen=True)
+class SpotWarning:
+    """A warning for the jumpmaster: a code, its message, the group (0-based) it is about."""
+
+    code: str
+    message: str
+    group: int | None = None
+
+
+@dataclass(frozen=True)
+class GroupSpot:
+    """One group's place in the plan (positions [m] east and north of the target)."""
+
+    group: Group
+    flight: KindFlight
+    exit_distance: float
+    """The exit point's distance along the jump run from abeam the target [m]."""
+    exit_time: float
+    """Seconds after the green light [s]."""
+    exit_point: tuple[float, float]
+    opening_point: tuple[float, float]
+    reach_margin: float
+    """How far inside its reachable area the target is from this exit [m]; negative: short."""
+    reaches: bool
+    """Whether the reach margin is at least the plan's margin."""
+    window: tuple[float, float] | None
+    """The exit distances from which the group reaches the target with the margin [m]; None: none."""
+    interval: float | None
+    """Seconds after the previous group's exit [s]; None for the first."""
+    separation: float | None
+    """The separation at opening required from the previous group [m]."""
+    relative_speed: float | None
+    """The aircraft's ground speed less the previous group's canopy's along the run [m/s]."""
+
+
+@dataclass(frozen=True)
+class SpotPlan:
+    """The spot of a load."""
+
+    jump_run: float
+    """The jump run's ground track [deg true]."""
+    aircraft_heading: float
+    """The aircraft's heading on it, crabbed into the wind [deg true]."""
+    ground_speed: float
+    """The aircraft's ground speed on the run [m/s]."""
+    offset: float
+    """The jump run's offset to the right of the target [m]."""
+    green_light: float | None
+    """The first exit distance from which every group reaches the target [m]; None: no such point."""
+    red_light: float | None
+    """The last such exit distance [m]."""
+    groups: tuple[GroupSpot, ...]
+    warnings: tuple[SpotWarning, ...]
+    wind: WindProfile
+    exit_altitude: float
+    ground_altitude: float
+    margin: float
+    arrival_height: float
+
+    def point(self, distance: float) -> tuple[float, float]:
+        """The point ``distance`` [m] along the jump run, east and north of the target [m]."""
+        d = unit(self.jump_run)
+        return distance * d[0] + self.offset * d[1], distance * d[1] - self.offset * d[0]
+
+    def to_dict(self) -> dict[str, Any]:
+        """The plan as JSON data, in SI units (m, s, m/s, deg)."""
+        return {
+            "jump_run": self.jump_run,
+            "aircraft_heading": self.aircraft_heading,
+            "ground_speed": self.ground_speed,
+            "offset": self.offset,
+            "green_light": self.green_light,
+            "red_light": self.red_light,
+            "margin": self.margin,
+            "arrival_height": self.arrival_height,
+            "groups": [_group_dict(g) for g in self.groups],
+            "warnings": [{"code": w.code, "message": w.message, "group": w.group} for w in self.warnings],
+        }
+
+
+def _group_dict(spot: GroupSpot) -> dict[str, Any]:
+    flight = spot.flight
+    return {
+        "kind": spot.group.kind.name,
+        "count": spot.group.count,
+        "exit_distance": spot.exit_distance,
+        "exit_time": spot.exit_time,
+        "exit_east": spot.exit_point[0],
+        "exit_north": spot.exit_point[1],
+        "opening_east": spot.opening_point[0],
+        "opening_north": spot.opening_point[1],
+        "opening_time": flight.opening_time,
+        "opening_altitude": flight.opening_altitude,
+        "freefall_drift": math.hypot(*flight.opening),
+        "reach_margin": spot.reach_margin,
+        "reaches": spot.reaches,
+        "window": list(spot.window) if spot.window else None,
+        "interval": spot.interval,
+        "separation": spot.separation,
+        "relative_speed": spot.relative_speed,
+    }
+
+
+def exit_interval(
+    earlier: KindFlight,
+    later: KindFlight,
+    ground_speed: float,
+    canopy_velocity: tuple[tuple[float, float], tuple[float, float]],
+    track: float,
+    separation: float,
+) -> float:
+    """The least time [s] between two groups' exits for ``separation`` [m] at the later opening.
+
+    ``canopy_velocity`` is each group's canopy ground velocity (east, north) [m/s] after opening.
+    Exiting ``dt`` apart, the later group opens at V d dt + x2 (V the aircraft's ground speed along
+    the run's unit vector d, x the opening offsets, T the opening times) while the earlier canopy
+    is at x1 + v1 (dt + T2 - T1): the separation is |(V d - v1) dt + x2 - x1 - v1 (T2 - T1)|; when
+    the later group opens first, v2 replaces v1 (its canopy has flown T1 - T2 - dt when the earlier
+    one opens). The interval is the least ``dt`` >= 0 beyond which
+    it stays at least ``separation``; in a uniform wind with the run along it and groups of one
+    kind, ``separation / (V - v.d)``. ``inf`` when the two never draw apart.
+    """
+    d = unit(track)
+    boundary = earlier.opening_time - later.opening_time  # dt at which both open at once
+    close: list[tuple[float, float]] = []
+    lag = later.opening_time - earlier.opening_time
+    for v, (low, high) in (
+        (canopy_velocity[0], (boundary, math.inf)),
+        (canopy_velocity[1], (-math.inf, boundary)),
+    ):
+        # The canopy open first moves at v while the other falls: the same form either way.
+        a = (ground_speed * d[0] - v[0], ground_speed * d[1] - v[1])
+        b = (
+            later.opening[0] - earlier.opening[0] - v[0] * lag,
+            later.opening[1] - earlier.opening[1] - v[1] * lag,
+        )
+        too_close = _inside(a, b, separation)
+        if too_close is not None:
+            t0, t1 = max(too_close[0], low), min(too_close[1], high)
+            if t0 < t1:
+                close.append((t0, t1))
+    return max([0.0, *(t1 for _, t1 in close)])
+
+
+def _inside(a: tuple[float, float], b: tuple[float, float], radius: float) -> tuple[float, float] | None:
+    """The times t with |a t + b| < radius: an open interval, or None."""
+    aa = a[0] * a[0] + a[1] * a[1]
+    ab = a[0] * b[0] + a[1] * b[1]
+    bb = b[0] * b[0] + b[1] * b[1] - radius * radius
+    if aa == 0.0:
+        return (-math.inf, math.inf) if bb < 0.0 else None
+    disc = ab * ab - aa * bb
+    if disc <= 0.0:
+        return None
+    root = math.sqrt(disc)
+    return (-ab - root) / aa, (-ab + root) / aa
+
+
+def default_jump_run(wind: WindProfile, top: float, bottom: float) -> float:
+    """Into the mean wind between ``top`` and ``bottom`` [m MSL] (the upper winds) [deg]; 0 if calm."""
+    speed, direction = wind_report(*mean_wind(wind, top, bottom))
+    return round(direction, 9) % 360.0 if speed > 0.0 else 0.0
+
+
+def plan_spot(
+    groups: Sequence[Group],
+    wind: WindProfile,
+    *,
+    exit_altitude: float,
+    ground_altitude: float = 0.0,
+    aircraft_speed: float = 80 * 1852.0 / 3600.0,
+    jump_run: float | None = None,
+    offset: float = 0.0,
+    solo_separation: float = SOLO_SEPARATION,
+    group_separation: float = GROUP_SEPARATION,
+    margin: float = 100.0,
+    arrival_height: float = 1000 * FOOT,
+    atmosphere: Atmosphere | str = "us1976",
+    headings: int = 16,
+    dt: float = 0.05,
+) -> SpotPlan:
+    """The spot of a load of ``groups`` (in exit order) in ``wind``.
+
+    Parameters
+    ----------
+    groups : sequence of Group
+        The load, in exit order.
+    wind : WindProfile
+        The wind against altitude (horizontally uniform).
+    exit_altitude, ground_altitude : float
+        Altitudes above mean sea level [m].
+    aircraft_speed : float
+        The aircraft's true airspeed on the run [m/s]; default 80 kt.
+    jump_run : float, optional
+        The run's ground track [deg true]; default into the mean wind from exit to the lowest opening.
+    offset : float
+        The run's offset to the right of the target [m].
+    solo_separation, group_separation : float
+        The separation at opening required between two solo jumpers, and when either is a group [m];
+        defaults USPA's 1 000 and 1 500 ft.
+    margin : float
+        The distance the target must lie inside a canopy's reachable area [m]; default 100 m.
+    arrival_height : float
+        The height above ground at which a canopy must be able to reach the target [m]; default
+        1 000 ft, the landing pattern's entry.
+    atmosphere : Atmosphere or str
+        The air; default the U.S. Standard Atmosphere 1976.
+    headings : int
+        Headings in the ring of canopy flights per kind, in [8, 72].
+    dt : float
+        RK4 step [s].
+    """
+    if not groups:
+        raise ParameterError("groups: the load is empty; give at least one group, e.g. belly:1")
+    for name, value in (("solo separation", solo_separation), ("group separation", group_separation)):
+        check_range(name, value, 0.0, 5000.0, "m")
+    check_range("margin", margin, -5000.0, 5000.0, "m")
+    check_range("offset", offset, -20_000.0, 20_000.0, "m")
+    check_range("arrival_height", arrival_height, 0.0, 3000.0, "m")
+    if isinstance(headings, bool) or not isinstance(headings, int) or not 8 <= headings <= 72:
+        raise ParameterError(f"headings = {headings!r} is outside the valid range [8, 72] (a whole number)")
+    air = get_atmosphere(atmosphere)
+    lowest = ground_altitude + min(g.kind.opening_height for g in groups)
+    track = default_jump_run(wind, exit_altitude, lowest) if jump_run is None else jump_run
+    check_range("jump_run", track, 0.0, 360.0, "deg")
+    aircraft, ground_speed = aircraft_on_track(aircraft_speed, track, wind.at(exit_altitude))
+    flights = fly_kinds(
+        [g.kind for g in groups],
+        wind=wind,
+        atmosphere=air,
+        exit_altitude=exit_altitude,
+        ground_altitude=ground_altitude,
+        aircraft=aircraft,
+        track=track,
+        arrival_height=arrival_height,
+        headings=headings,
+        dt=dt,
+    )
+    context = _Context(track, offset, margin, ground_speed)
+    windows = [context.window(flights[g.kind.name]) for g in groups]
+    warnings: list[SpotWarning] = []
+    for k, (group, window) in enumerate(zip(groups, windows, strict=True)):
+        if window is None:
+            warnings.append(
+                SpotWarning(
+                    "unreachable",
+                    f"group {k + 1} ({group.label}): its canopy cannot reach the target with a "
+                    f"{margin:g} m margin from any exit point on this jump run",
+                    k,
+                )
+            )
+    reachable = [w for w in windows if w is not None]
+    green = max(w[0] for w in reachable) if reachable else None
+    red = min(w[1] for w in reachable) if reachable else None
+    if green is not None and red is not None and green > red:
+        warnings.append(SpotWarning("no_common_window", "no exit point lets every group reach the target"))
+        green = red = None
+    start = green if green is not None else _fallback_start(windows, flights[groups[0].kind.name], context)
+    spots = _sequence(groups, flights, windows, context, start, wind, (solo_separation, group_separation))
+    warnings += _sequence_warnings(spots, red, margin)
+    return SpotPlan(
+        jump_run=track,
+        aircraft_heading=aircraft.heading,
+        ground_speed=ground_speed,
+        offset=offset,
+        green_light=green,
+        red_light=red,
+        groups=tuple(spots),
+        warnings=tuple(warnings),
+        wind=wind,
+        exit_altitude=exit_altitude,
+        ground_altitude=ground_altitude,
+        margin=margin,
+        arrival_height=arrival_height,
+    )
+
+
+@dataclass(frozen=True)
+class _Context:
+    track: float
+    offset: float
+    margin: float
+    ground_speed: float
+
+    def exit_point(self, s: float) -> tuple[float, float]:
+        d = unit(self.track)
+        return s * d[0] + self.offset * d[1], s * d[1] - self.offset * d[0]
+
+    def window(self, flight: KindFlight) -> tuple[float, float] | None:
+        """Exit distances from which the target is ``margin`` inside the footprint."""
+        base = self.exit_point(0.0)
+        start = (-base[0] - flight.opening[0], -base[1] - flight.opening[1])
+        return line_window(flight.footprint, start, unit(self.track), self.margin)
+
+    def margin_at(self, flight: KindFlight, s: float) -> float:
+        e, n = self.exit_point(s)
+        return flight.reach_margin((-e - flight.opening[0], -n - flight.opening[1]))
+
+
+def _fallback_start(
+    windows: Sequence[tuple[float, float] | None], first: KindFlight, context: _Context
+) -> float:
+    """Without a common window: the first group's window start, else its opening over the target."""
+    if windows[0] is not None:
+        return windows[0][0]
+    d = unit(context.track)
+    return -(first.opening[0] * d[0] + first.opening[1] * d[1])
+
+
+def canopy_velocity(flight: KindFlight, wind: WindProfile, track: float) -> tuple[float, float]:
+    """A group's canopy ground velocity after opening (east, north) [m/s]: flying along the jump run
+    (toward the next group's opening point, the critical case) at its steady forward airspeed, in
+    the wind at its opening height."""
+    d = unit(track)
+    w = wind.at(flight.opening_altitude)
+    return flight.canopy_speed * d[0] + w[0], flight.canopy_speed * d[1] + w[1]
+
+
+def _sequence(
+    groups: Sequence[Group],
+    flights: dict[str, KindFlight],
+    windows: Sequence[tuple[float, float] | None],
+    context: _Context,
+    start: float,
+    wind: WindProfile,
+    separations: tuple[float, float],
+) -> list[GroupSpot]:
+    d = unit(context.track)
+    velocity = {name: canopy_velocity(f, wind, context.track) for name, f in flights.items()}
+    spots: list[GroupSpot] = []
+    for k, group in enumerate(groups):
+        flight = flights[group.kind.name]
+        interval = required = relative = None
+        t = 0.0
+        if k:
+            # Each earlier group sets a least exit time; the latest of them counts.
+            for before in spots:
+                need = separations[0] if before.group.solo and group.solo else separations[1]
+                pair = (velocity[before.group.kind.name], velocity[group.kind.name])
+                dt = exit_interval(before.flight, flight, context.ground_speed, pair, context.track, need)
+                t = max(t, before.exit_time + dt)
+            before = spots[-1]
+            t = max(t, before.exit_time)
+            required = separations[0] if before.group.solo and group.solo else separations[1]
+            interval = t - before.exit_time
+            v = velocity[before.group.kind.name]
+            relative = context.ground_speed - (v[0] * d[0] + v[1] * d[1])
+        s = start + context.ground_speed * t
+        exit_point = context.exit_point(s)
+        reach = context.margin_at(flight, s)
+        spots.append(
+            GroupSpot(
+                group=group,
+                flight=flight,
+                exit_distance=s,
+                exit_time=t,
+                exit_point=exit_point,
+                opening_point=(exit_point[0] + flight.opening[0], exit_point[1] + flight.opening[1]),
+                reach_margin=reach,
+                reaches=reach >= context.margin - 1e-9,
+                window=windows[k],
+                interval=interval,
+                separation=required,
+                relative_speed=relative,
+            )
+        )
+    return spots
+
+
+def _sequence_warnings(spots: Sequence[GroupSpot], red: float | None, margin: float) -> list[SpotWarning]:
+    warnings = []
+    for k, spot in enumerate(spots):
+        name = f"group {k + 1} ({spot.group.label})"
+        if spot.relative_speed is not None:
+            speed = spot.relative_speed
+            if speed <= MIN_RELATIVE_SPEED:
+                warnings.append(
+                    SpotWarning(
+                        "no_usable_separation",
+                        f"{name}: the aircraft outruns the canopy before it by only {speed:.1f} m/s "
+                        f"(at most {MIN_RELATIVE_SPEED:g} m/s): no usable separation; change the jump run",
+                        k,
+                    )
+                )
+            elif speed < LOW_RELATIVE_SPEED:
+                warnings.append(
+                    SpotWarning(
+                        "low_relative_speed",
+                        f"{name}: the aircraft outruns the canopy before it by {speed:.1f} m/s (under "
+                        f"{LOW_RELATIVE_SPEED:g} m/s): long exit intervals",
+                        k,
+                    )
+                )
+        if spot.window is not None and not spot.reaches:
+            warnings.append(
+                SpotWarning(
+                    "past_red_light" if red is not None and spot.exit_distance > red else "short_of_target",
+                    f"{name}: from its exit its canopy has a reach margin of {spot.reach_margin:.0f} m, "
+                    f"under the {margin:g} m asked; the load does not fit one pass",
+                    k,
+                )
+            )
+    return warnings

@@ -1,0 +1,227 @@
+"""Spotting: exit intervals against their closed form, the throw, Galilean shifts of the exit, the
+green and red lights, groups that cannot reach the target, and ``skydyn spot``'s inputs."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import pytest
+
+from skydyn import Scenario, simulate
+from skydyn.checks import ParameterError
+from skydyn.cli import main
+from skydyn.constants import FOOT
+from skydyn.models.atmosphere import get_atmosphere
+from skydyn.models.flight import Steering
+from skydyn.models.polar import steady_glide
+from skydyn.models.wind import CALM, WindProfile
+from skydyn.studies.spotting import (
+    GROUP_KINDS,
+    GROUP_SEPARATION,
+    SOLO_SEPARATION,
+    Group,
+    parse_load,
+    plan_spot,
+)
+from skydyn.studies.spotting.flights import GRAVITY, aircraft_on_track, unit
+
+WINDS_ALOFT = Path(__file__).parent / "data" / "winds-aloft" / "FBUS31-2026-01-31-excerpt.txt"
+EXIT = 13500 * FOOT
+KNOT = 1852.0 / 3600.0
+
+
+def _forward_speed(kind_name: str, altitude: float) -> float:
+    """The main's steady forward airspeed at ``altitude`` from the closed-form glide [m/s]."""
+    kind = GROUP_KINDS[kind_name]
+    main = kind.canopies(0.0)[-1]
+    rho = float(get_atmosphere("us1976").density(altitude))
+    return steady_glide(kind.jumper.mass * GRAVITY, rho, main.lift_area, main.drag_area).forward_speed
+
+
+@pytest.mark.parametrize("count", [1, 3])
+def test_exit_interval_is_separation_over_relative_ground_speed(count):
+    # A uniform 10 m/s wind from the west and a run into it: V = airspeed - 10, and the canopy
+    # before flies along the run at its forward airspeed less 10 m/s.
+    wind = WindProfile.constant(10.0, 270.0)
+    load = (Group(GROUP_KINDS["belly"], count),) * 3
+    plan = plan_spot(load, wind, exit_altitude=EXIT, aircraft_speed=80 * KNOT, jump_run=270.0)
+    assert plan.ground_speed == pytest.approx(80 * KNOT - 10.0, rel=1e-12)
+    canopy = _forward_speed("belly", plan.groups[0].flight.opening_altitude) - 10.0
+    separation = SOLO_SEPARATION if count == 1 else GROUP_SEPARATION
+    expected = separation / (plan.ground_speed - canopy)
+    for spot in plan.groups[1:]:
+        assert spot.interval == pytest.approx(expected, rel=1e-9)
+        assert spot.relative_speed == pytest.approx(plan.ground_speed - canopy, rel=1e-12)
+        assert spot.separation == separation
+    # Exit points are ground speed times the interval apart along the run (Skratch's rule).
+    gaps = [b.exit_distance - a.exit_distance for a, b in zip(plan.groups, plan.groups[1:], strict=False)]
+    assert gaps == pytest.approx([plan.ground_speed * expected] * 2, rel=1e-9)
+
+
+@pytest.mark.parametrize(("upper", "code"), [(15.0, "low_relative_speed"), (25.0, "no_usable_separation")])
+def test_low_and_unusable_relative_speed_are_flagged(upper, code):
+    # A strong headwind at exit over a light one at opening: the aircraft barely outruns the canopy
+    # before it (in a uniform wind the relative speed is the two airspeeds' difference).
+    wind = WindProfile.from_reports([0.0, 1000.0, 3500.0], [2.0, 2.0, upper], [0.0, 0.0, 0.0])
+    plan = plan_spot(
+        parse_load("belly:1,belly:1"), wind, exit_altitude=EXIT, aircraft_speed=31.0, jump_run=0.0
+    )
+    speed = plan.groups[1].relative_speed
+    assert speed is not None
+    codes = [w.code for w in plan.warnings]
+    assert ("no_usable_separation" in codes) == (speed <= 5.0)
+    assert ("low_relative_speed" in codes) == (5.0 < speed < 15.0)
+    assert code in codes
+    canopy = _forward_speed("belly", plan.groups[0].flight.opening_altitude) - 2.0
+    assert speed == pytest.approx(31.0 - upper - canopy, rel=1e-9)
+
+
+def test_calm_opening_is_below_the_exit_plus_the_throw():
+    plan = plan_spot(parse_load("belly:1"), CALM, exit_altitude=EXIT, aircraft_speed=80 * KNOT, jump_run=90.0)
+    spot = plan.groups[0]
+    east, north = spot.flight.opening
+    assert abs(north) < 1e-9  # straight along the run (east), nothing across it
+    throw = east
+    # The same jump simulated on its own opens at the same point.
+    kind = GROUP_KINDS["belly"]
+    aircraft, _ = aircraft_on_track(80 * KNOT, 90.0, (0.0, 0.0))
+    alone = simulate(
+        Scenario(
+            jumper=kind.jumper,
+            canopies=kind.canopies(0.0),
+            exit_altitude=EXIT,
+            gravity=GRAVITY,
+            aircraft=aircraft,
+            steering=Steering(mode="heading", heading=90.0),
+        )
+    ).summary
+    assert alone.opening_east == pytest.approx(throw, rel=1e-12)
+    assert alone.opening_north == pytest.approx(0.0, abs=1e-9)
+    # The field's estimates: 150 m below 120 kt (HALO/HARP training), 4 s of ground speed
+    # (sf-jumprun, 165 m at 80 kt). An isotropic-drag belly flyer carries its throw longer: 356 m,
+    # 8.7 s of ground speed, the e-folding time of the air-relative speed measured on belly flyers
+    # (6-8 s, FLIGHT-REFERENCE.md section 1) plus the slower decay before the fall rate builds.
+    assert 150.0 < throw < 10.0 * 80 * KNOT
+    assert throw / (80 * KNOT) == pytest.approx(8.7, abs=0.1)
+    # The opening point is the exit point plus the throw.
+    assert spot.opening_point[0] - spot.exit_point[0] == pytest.approx(throw, rel=1e-12)
+
+
+@pytest.mark.parametrize(
+    "wind",
+    [
+        WindProfile.constant(12.0, 250.0),
+        WindProfile.from_reports([0, 1500, 4000], [3, 9, 18], [200, 240, 280]),
+    ],
+)
+def test_shifting_the_exit_along_the_run_shifts_every_point_by_the_same_vector(wind):
+    kind = GROUP_KINDS["freefly"]
+    aircraft, _ = aircraft_on_track(40.0, 260.0, wind.at(EXIT))
+    d = unit(260.0)
+
+    def jump(s):
+        return simulate(
+            Scenario(
+                jumper=kind.jumper,
+                canopies=kind.canopies(0.0),
+                exit_altitude=EXIT,
+                gravity=GRAVITY,
+                wind=wind,
+                aircraft=aircraft,
+                steering=Steering(mode="heading", heading=30.0),
+                exit_position=(s * d[0], s * d[1]),
+                target=(0.0, 0.0),
+            )
+        ).summary
+
+    base, moved = jump(0.0), jump(1234.5)
+    for name, axis in (("opening", 0), ("landing", 1)):
+        for k, direction in enumerate(("east", "north")):
+            shift = getattr(moved, f"{name}_{direction}") - getattr(base, f"{name}_{direction}")
+            assert shift == pytest.approx(1234.5 * d[k], abs=1e-6), (name, axis)
+
+
+def test_green_and_red_lights_bracket_the_exits():
+    wind = WindProfile.from_reports([0, 1500, 4500], [4, 9, 16], [230, 250, 265])
+    plan = plan_spot(parse_load("belly:4,freefly:2,belly:1,student:1,tandem:1"), wind, exit_altitude=EXIT)
+    assert plan.green_light is not None and plan.red_light is not None
+    assert plan.green_light < plan.red_light
+    assert plan.groups[0].exit_distance == pytest.approx(plan.green_light, abs=1e-9)
+    margins = []
+    for spot in plan.groups:
+        assert spot.window is not None
+        assert spot.window[0] <= plan.green_light + 1e-9 and plan.red_light <= spot.window[1] + 1e-9
+        if spot.exit_distance <= plan.red_light:
+            assert spot.reaches and spot.reach_margin >= plan.margin - 1e-6
+        margins.append(spot.flight.reach_margin(_target_from_opening(plan, plan.green_light, spot)))
+    # At the green light the group that sets it reaches with the margin exactly, none with less.
+    assert min(margins) == pytest.approx(plan.margin, abs=1e-6)
+
+
+def _target_from_opening(plan, distance, spot):
+    e, n = plan.point(distance)
+    return -e - spot.flight.opening[0], -n - spot.flight.opening[1]
+
+
+def test_a_group_that_cannot_reach_the_target_is_reported():
+    # A wingsuit flown 90 deg off the run for three minutes opens kilometres away.
+    plan = plan_spot(parse_load("belly:2,wingsuit:1"), WindProfile.constant(8.0, 270.0), exit_altitude=EXIT)
+    assert [s.group.kind.name for s in plan.groups] == ["belly", "wingsuit"]
+    wingsuit = plan.groups[1]
+    assert wingsuit.window is None and not wingsuit.reaches and wingsuit.reach_margin < 0.0
+    assert [(w.code, w.group) for w in plan.warnings if w.code == "unreachable"] == [("unreachable", 1)]
+    assert plan.green_light == pytest.approx(plan.groups[0].window[0])
+
+
+def test_the_default_jump_run_is_into_the_upper_winds():
+    wind = WindProfile.constant(15.0, 235.0)
+    plan = plan_spot(parse_load("belly:1"), wind, exit_altitude=EXIT)
+    assert plan.jump_run == pytest.approx(235.0, abs=1e-9)
+    assert plan.aircraft_heading == pytest.approx(235.0, abs=1e-9)  # no crosswind, no crab
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [("belly:4,squirrel:1", "group kind = 'squirrel' is not known"), ("belly:0", "group count = 0")],
+)
+def test_bad_loads_raise_one_line(text, message):
+    with pytest.raises(ParameterError, match=message):
+        parse_load(text)
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["--groups", "belly:2,base:1"], "group kind = 'base' is not known"),
+        (["--groups", "belly:0"], "group count = 0 is outside the valid range [1, 100]"),
+        (["--separation", "-100"], "solo separation = -100 m is outside the valid range [0, 5000] m"),
+        (["--winds-aloft", str(WINDS_ALOFT), "--wind-station", "XYZ"], "XYZ"),
+        (["--wind", "15kt@270", "--wind-table", "w.csv"], "both give the wind"),
+    ],
+)
+def test_cli_bad_inputs_exit_2_with_one_line(argv, message, capsys):
+    assert main(["spot", *argv]) == 2
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    lines = captured.err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("skydyn spot: error: ")
+    assert message in lines[0]
+
+
+def test_cli_json_and_text_agree(capsys, tmp_path):
+    argv = ["spot", "--winds-aloft", str(WINDS_ALOFT), "--wind-station", "ABQ", "--ground-altitude", "5350ft"]
+    argv += ["--groups", "belly:1,belly:1,student:1", "--exit-altitude", "12500ft"]
+    assert main([*argv, "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert [g["kind"] for g in data["groups"]] == ["belly", "belly", "student"]
+    first = data["groups"][0]
+    assert first["exit_distance"] == pytest.approx(data["green_light"])
+    assert first["opening_altitude"] == pytest.approx(5350 * FOOT + 3000 * FOOT, abs=1.0)
+    assert main([*argv, "--units", "imperial", "--plot", str(tmp_path / "spot.png")]) == 0
+    text = capsys.readouterr().out
+    green = abs(data["green_light"]) / FOOT
+    assert f"green light {green:.0f} ft" in text
+    assert (tmp_path / "spot.png").stat().st_size > 0
+    assert math.isfinite(data["red_light"])
