@@ -20,11 +20,35 @@ from .. import __version__
 from ..checks import ParameterError
 from ..core.run import IntegrationError
 from ..io.unit_text import restate_message
-from . import atmosphere, example, log, montecarlo, openings, presets, reproduce, simulate, spot, sweep, validate
+from . import (
+    atmosphere,
+    example,
+    log,
+    montecarlo,
+    openings,
+    presets,
+    reproduce,
+    simulate,
+    spot,
+    sweep,
+    validate,
+)
 
 __all__ = ["main"]
 
-_COMMANDS = (simulate, sweep, montecarlo, openings, atmosphere, presets, example, reproduce, validate, log, spot)
+_COMMANDS = (
+    simulate,
+    sweep,
+    montecarlo,
+    openings,
+    atmosphere,
+    presets,
+    example,
+    reproduce,
+    validate,
+    log,
+    spot,
+)
 
 EPILOG = """examples:
   skydyn simulate                              the paper's jumper, 25 m² canopy, exit 5 000 m

@@ -132,22 +132,26 @@ def run(args: argparse.Namespace) -> int:
         )
     wind, air = _wind_and_air(args, ground, ground + height)
     jump_run = None if args.jump_run is None else parse_quantity("--jump-run", args.jump_run, "dimensionless")
-    options = {
-        "solo_separation": _quantity(args, "separation", "length"),
-        "group_separation": _quantity(args, "group_separation", "length"),
+    options: dict[str, Any] = {
+        name: value
+        for name, value in (
+            ("solo_separation", _quantity(args, "separation", "length")),
+            ("group_separation", _quantity(args, "group_separation", "length")),
+            ("aircraft_speed", _quantity(args, "aircraft_speed", "speed")),
+            ("margin", _quantity(args, "margin", "length")),
+            ("arrival_height", _quantity(args, "arrival_height", "length")),
+        )
+        if value is not None
     }
     plan = plan_spot(
         groups,
         wind,
         exit_altitude=ground + height,
         ground_altitude=ground,
-        aircraft_speed=_quantity(args, "aircraft_speed", "speed"),  # type: ignore[arg-type]
         jump_run=jump_run,
         offset=_quantity(args, "offset", "length") or 0.0,
-        margin=_quantity(args, "margin", "length"),  # type: ignore[arg-type]
-        arrival_height=_quantity(args, "arrival_height", "length"),  # type: ignore[arg-type]
         atmosphere=air,
-        **{k: v for k, v in options.items() if v is not None},
+        **options,
     )
     for warning in plan.warnings:
         print(f"skydyn spot: warning: {restate_message(warning.message, args.units)}", file=sys.stderr)
@@ -170,31 +174,37 @@ def _along(distance: float | None, units: str) -> str:
 
 def plan_text(plan: Any, units: str) -> str:
     """The plan for a jumpmaster, in ``units`` (si or imperial)."""
-    length = "ft" if units == "imperial" else "m"
+
+    def length(value: float) -> str:
+        return format_quantity(value, "length", units)
+
+    unit = "ft" if units == "imperial" else "m"
     speed = (
         f"{plan.ground_speed / KNOT:.0f} kt"
         if units == "imperial"
         else format_quantity(plan.ground_speed, "speed", units)
     )
     lines = [
-        f"skydyn spot: jump run {plan.jump_run:.0f} deg (aircraft heading {plan.aircraft_heading:.0f} deg, "
-        f"ground speed {speed}), exit {format_quantity(plan.exit_altitude - plan.ground_altitude, 'length', units)} "
-        f"above the ground, offset {format_quantity(plan.offset, 'length', units)} right of the target",
-        f"  green light {_along(plan.green_light, units)} the target, red light {_along(plan.red_light, units)}"
-        f" the target (the canopies reach {format_quantity(plan.arrival_height, 'length', units)} over it "
-        f"with {format_quantity(plan.margin, 'length', units)} to spare)",
+        f"skydyn spot: jump run {plan.jump_run:.0f} deg (aircraft heading {plan.aircraft_heading:.0f} "
+        f"deg, ground speed {speed}), exit {length(plan.exit_altitude - plan.ground_altitude)} above "
+        f"the ground, offset {length(plan.offset)} right of the target",
+        f"  green light {_along(plan.green_light, units)} the target, red light "
+        f"{_along(plan.red_light, units)} the target (the canopies reach {length(plan.arrival_height)} "
+        f"over it with {length(plan.margin)} to spare)",
         "",
-        f"  {'group':<12} {'exit [' + length + ']':>14} {'after green':>11} {'interval':>8} "
-        f"{'opens [' + length + '] east, north':>24} {'opening alt':>11} {'reach margin':>12}",
+        f"  {'group':<12} {'exit [' + unit + ']':>14} {'after green':>11} {'interval':>8} "
+        f"{'opens [' + unit + '] east, north':>24} {'opening alt':>11} {'reach margin':>12}",
     ]
     for k, spot in enumerate(plan.groups):
-        opening = ", ".join(format_quantity(x, "length", units).split()[0] for x in spot.opening_point)
+        opening = ", ".join(length(x).split()[0] for x in spot.opening_point)
         interval = "" if spot.interval is None else f"{spot.interval:.1f} s"
+        where = _along(spot.exit_distance, units).replace(" " + unit, "")
+        name = f"{k + 1} {spot.group.label}"
+        altitude = length(spot.flight.opening_altitude - plan.ground_altitude)
+        short = "" if spot.reaches else "  SHORT"
         lines.append(
-            f"  {str(k + 1) + ' ' + spot.group.label:<12} {_along(spot.exit_distance, units).replace(' ' + length, ''):>14} "
-            f"{spot.exit_time:>9.1f} s {interval:>8} {opening:>24} "
-            f"{format_quantity(spot.flight.opening_altitude - plan.ground_altitude, 'length', units):>11} "
-            f"{format_quantity(spot.reach_margin, 'length', units):>12}{'' if spot.reaches else '  SHORT'}"
+            f"  {name:<12} {where:>14} {spot.exit_time:>9.1f} s {interval:>8} {opening:>24} "
+            f"{altitude:>11} {length(spot.reach_margin):>12}{short}"
         )
     lines.append("")
     lines.append(

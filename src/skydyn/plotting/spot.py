@@ -9,6 +9,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
+    from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
     from ..studies.spotting import SpotPlan
@@ -67,7 +68,7 @@ def figure_spot(plan: SpotPlan, units: str = "si") -> Figure:
             linewidth=0.8,
             alpha=0.6,
         )
-    _wind_arrows(ax, plan, scale, units)
+    _wind_arrows(ax, plan, units)
     label = unit_label("length", units)
     ax.set_xlabel(f"east of the target [{label}]")
     ax.set_ylabel(f"north of the target [{label}]")
@@ -82,7 +83,7 @@ def figure_spot(plan: SpotPlan, units: str = "si") -> Figure:
     return figure
 
 
-def _wind_arrows(ax: object, plan: SpotPlan, scale: object, units: str) -> None:
+def _wind_arrows(ax: Axes, plan: SpotPlan, units: str) -> None:
     """Wind arrows at a few heights, in the upper-left corner, drawn in the axes' fraction."""
     from ..io.units import format_quantity
 
@@ -91,7 +92,7 @@ def _wind_arrows(ax: object, plan: SpotPlan, scale: object, units: str) -> None:
     largest = max(max((e * e + n * n) ** 0.5 for e, n in speeds), 1e-9)
     for k, (fraction, (e, n)) in enumerate(zip(_WIND_FRACTIONS, speeds, strict=True)):
         x, y = 0.06, 0.95 - 0.07 * k
-        ax.annotate(  # type: ignore[attr-defined]
+        ax.annotate(
             "",
             xy=(x + 0.05 * e / largest, y + 0.05 * n / largest),
             xytext=(x, y),
@@ -104,7 +105,7 @@ def _wind_arrows(ax: object, plan: SpotPlan, scale: object, units: str) -> None:
             x + 0.07,
             y,
             f"{height}: {format_quantity(speed, 'speed', units)}",
-            transform=ax.transAxes,  # type: ignore[attr-defined]
+            transform=ax.transAxes,
             fontsize=7,
             va="center",
         )

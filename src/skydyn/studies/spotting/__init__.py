@@ -9,16 +9,13 @@ from __future__ import annotations
 
 from .flights import KindFlight, fly_kinds
 from .groups import GROUP_KINDS, Group, GroupKind, parse_load
-from .plan import (
+from .plan import GroupSpot, SpotPlan, SpotWarning, plan_spot
+from .separation import (
     GROUP_SEPARATION,
     LOW_RELATIVE_SPEED,
     MIN_RELATIVE_SPEED,
     SOLO_SEPARATION,
-    GroupSpot,
-    SpotPlan,
-    SpotWarning,
     exit_interval,
-    plan_spot,
 )
 
 __all__ = [

@@ -19,7 +19,7 @@ from ...models.bodies import Canopy, Jumper
 from ...models.polar import SPORT_RAM_AIR, GlidePolar
 from ...models.triggers import TimeTrigger
 
-__all__ = ["AURA_5", "GROUP_KINDS", "Group", "GroupKind", "MPH", "POUND", "parse_load"]
+__all__ = ["AURA_5", "GROUP_KINDS", "MPH", "POUND", "Group", "GroupKind", "parse_load"]
 
 #: The mile per hour [m/s] and the pound [kg], exact (1959 international yard and pound).
 MPH = 0.44704
