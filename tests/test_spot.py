@@ -225,3 +225,11 @@ def test_cli_json_and_text_agree(capsys, tmp_path):
     assert f"green light {green:.0f} ft" in text
     assert (tmp_path / "spot.png").stat().st_size > 0
     assert math.isfinite(data["red_light"])
+
+
+def test_a_least_interval_holds_groups_that_fly_off_the_line():
+    wind = WindProfile.constant(8.0, 270.0)
+    free = plan_spot(parse_load("belly:1,tracking:1"), wind, exit_altitude=EXIT)
+    held = plan_spot(parse_load("belly:1,tracking:1"), wind, exit_altitude=EXIT, min_interval=6.0)
+    assert free.groups[1].interval is not None and held.groups[1].interval is not None
+    assert held.groups[1].interval == pytest.approx(max(6.0, free.groups[1].interval), abs=1e-12)

@@ -9,6 +9,7 @@ import sys
 from typing import Any
 
 from ..checks import ParameterError
+from ..constants import FOOT
 from ..io.scenario_file import in_units
 from ..io.units import format_quantity, parse_quantity, restate_message
 from ..io.wind_text import KNOT
@@ -21,12 +22,9 @@ EXAMPLES = """examples:
   skydyn spot --wind-table winds.csv --jump-run 250 --separation 1200ft --json
 """
 
-_DEFAULTS = {
-    "exit_altitude": "13500 ft",
-    "aircraft_speed": "80 kt",
-    "margin": "100 m",
-    "arrival_height": "1000 ft",
-}
+#: Defaults in SI [m, m/s], so that a plan with no unit typed reads none (pint loads in 0.5 s); the
+#: others are plan_spot's.
+_DEFAULTS = {"exit_altitude": 13500 * FOOT, "aircraft_speed": 80 * KNOT}
 
 
 def add_parser(subparsers: Any) -> None:
@@ -57,16 +55,17 @@ def add_parser(subparsers: Any) -> None:
     jump.add_argument(
         "--exit-altitude", metavar="ALT", help="exit altitude above the ground (default 13500 ft)"
     )
-    jump.add_argument("--ground-altitude", metavar="ALT", default="0", help="the drop zone's elevation MSL")
+    jump.add_argument("--ground-altitude", metavar="ALT", help="the drop zone's elevation MSL (default 0)")
     jump.add_argument("--aircraft-speed", metavar="SPEED", help="true airspeed on jump run (default 80 kt)")
     jump.add_argument(
         "--jump-run", metavar="DEG", help="the run's ground track; default into the upper winds"
     )
-    jump.add_argument("--offset", metavar="DIST", default="0", help="the run's offset right of the target")
+    jump.add_argument("--offset", metavar="DIST", help="the run's offset right of the target (default 0)")
     jump.add_argument("--separation", metavar="DIST", help="separation at opening between solos (1000 ft)")
     jump.add_argument("--group-separation", metavar="DIST", help="between groups (1500 ft, USPA)")
     jump.add_argument("--margin", metavar="DIST", help="how far inside its reach the target must be (100 m)")
     jump.add_argument("--arrival-height", metavar="ALT", help="height over the target to reach (1000 ft)")
+    jump.add_argument("--min-interval", metavar="TIME", help="least time between exits (default 0 s)")
     output = parser.add_argument_group("output")
     add_units_option(output)
     output.add_argument("--json", action="store_true", help="print the plan as one JSON object (SI)")
@@ -77,9 +76,7 @@ def add_parser(subparsers: Any) -> None:
 def _quantity(args: argparse.Namespace, name: str, dimension: str) -> float | None:
     value = getattr(args, name)
     if value is None:
-        value = _DEFAULTS.get(name)
-        if value is None:
-            return None
+        return _DEFAULTS.get(name)
     return parse_quantity("--" + name.replace("_", "-"), in_units(value, dimension, args.units), dimension)
 
 
@@ -140,6 +137,7 @@ def run(args: argparse.Namespace) -> int:
             ("aircraft_speed", _quantity(args, "aircraft_speed", "speed")),
             ("margin", _quantity(args, "margin", "length")),
             ("arrival_height", _quantity(args, "arrival_height", "length")),
+            ("min_interval", _quantity(args, "min_interval", "time")),
         )
         if value is not None
     }

@@ -183,11 +183,13 @@ def fly_kinds(
     arrival_height: float,
     headings: int = 16,
     dt: float = 0.05,
+    density: str = "exact",
 ) -> dict[str, KindFlight]:
     """Each kind's :class:`KindFlight`, from one batch of ``headings`` jumps per kind.
 
     ``exit_altitude`` and ``ground_altitude`` [m MSL]; ``track`` the jump run's ground track [deg];
-    ``arrival_height`` [m above ground] where the canopy flights end.
+    ``arrival_height`` [m above ground] where the canopy flights end. ``density`` is the engine's
+    (``"interpolated"``: about twice as fast, to 1e-9 relative; :func:`skydyn.engine.simulate_table`).
     """
     unique = list({kind.name: kind for kind in kinds}.values())
     for kind in unique:
@@ -214,7 +216,7 @@ def fly_kinds(
         for kind in unique
         for heading in ring
     ]
-    table = simulate_table(scenarios, dt=dt)
+    table = simulate_table(scenarios, dt=dt, density=density)
     if np.any(table["status"] != 0):
         bad = int(np.flatnonzero(table["status"] != 0)[0])
         raise ParameterError(

@@ -169,9 +169,11 @@ def plan_spot(
     group_separation: float = GROUP_SEPARATION,
     margin: float = 100.0,
     arrival_height: float = 1000 * FOOT,
+    min_interval: float = 0.0,
     atmosphere: Atmosphere | str = "us1976",
     headings: int = 16,
     dt: float = 0.05,
+    density: str = "exact",
 ) -> SpotPlan:
     """The spot of a load of ``groups`` (in exit order) in ``wind``.
 
@@ -197,12 +199,18 @@ def plan_spot(
     arrival_height : float
         The height above ground at which a canopy must be able to reach the target [m]; default
         1 000 ft, the landing pattern's entry.
+    min_interval : float
+        The least time between two exits [s], in [0, 120]; default 0: the separation at opening alone
+        sets the intervals (a group flying off the line may then follow at once).
     atmosphere : Atmosphere or str
         The air; default the U.S. Standard Atmosphere 1976.
     headings : int
         Headings in the ring of canopy flights per kind, in [8, 72].
     dt : float
         RK4 step [s].
+    density : {"exact", "interpolated"}
+        The engine's air density: the atmosphere's formula, or cells fitted to it within 1e-10
+        relative, about twice as fast (:func:`skydyn.engine.simulate_table`).
     """
     if not groups:
         raise ParameterError("groups: the load is empty; give at least one group, e.g. belly:1")
@@ -211,6 +219,7 @@ def plan_spot(
     check_range("margin", margin, -5000.0, 5000.0, "m")
     check_range("offset", offset, -20_000.0, 20_000.0, "m")
     check_range("arrival_height", arrival_height, 0.0, 3000.0, "m")
+    check_range("min_interval", min_interval, 0.0, 120.0, "s")
     if isinstance(headings, bool) or not isinstance(headings, int) or not 8 <= headings <= 72:
         raise ParameterError(f"headings = {headings!r} is outside the valid range [8, 72] (a whole number)")
     air = get_atmosphere(atmosphere)
@@ -229,8 +238,9 @@ def plan_spot(
         arrival_height=arrival_height,
         headings=headings,
         dt=dt,
+        density=density,
     )
-    context = _Context(track, offset, margin, ground_speed)
+    context = _Context(track, offset, margin, ground_speed, min_interval)
     windows = [context.window(flights[g.kind.name]) for g in groups]
     warnings: list[SpotWarning] = []
     for k, (group, window) in enumerate(zip(groups, windows, strict=True)):
@@ -275,6 +285,7 @@ class _Context:
     offset: float
     margin: float
     ground_speed: float
+    min_interval: float
 
     def exit_point(self, s: float) -> tuple[float, float]:
         d = unit(self.track)
@@ -325,7 +336,7 @@ def _sequence(
                 dt = exit_interval(before.flight, flight, context.ground_speed, pair, context.track, need)
                 t = max(t, before.exit_time + dt)
             before = spots[-1]
-            t = max(t, before.exit_time)
+            t = max(t, before.exit_time + context.min_interval)
             required = separations[0] if before.group.solo and group.solo else separations[1]
             interval = t - before.exit_time
             v = velocity[before.group.kind.name]
