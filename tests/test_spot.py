@@ -233,3 +233,16 @@ def test_a_least_interval_holds_groups_that_fly_off_the_line():
     held = plan_spot(parse_load("belly:1,tracking:1"), wind, exit_altitude=EXIT, min_interval=6.0)
     assert free.groups[1].interval is not None and held.groups[1].interval is not None
     assert held.groups[1].interval == pytest.approx(max(6.0, free.groups[1].interval), abs=1e-12)
+
+
+def test_readme_spot_example_is_what_the_command_prints(capsys):
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+    block = readme.split("$ skydyn spot ", 1)[1].split("```", 1)[0]
+    argv = block.splitlines()[0].split()
+    assert main(["spot", *argv]) == 0
+    printed = capsys.readouterr().out
+    rows = [line for line in block.splitlines() if line.strip()[:1].isdigit()]
+    assert len(rows) == 4
+    for row in rows:
+        assert row in printed
+    assert "green light 471 ft past the target, red light 7810 ft past the target" in printed

@@ -118,6 +118,8 @@ class SpotPlan:
             "aircraft_heading": self.aircraft_heading,
             "ground_speed": self.ground_speed,
             "offset": self.offset,
+            "exit_altitude": self.exit_altitude,
+            "ground_altitude": self.ground_altitude,
             "green_light": self.green_light,
             "red_light": self.red_light,
             "margin": self.margin,
