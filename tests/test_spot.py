@@ -246,3 +246,30 @@ def test_readme_spot_example_is_what_the_command_prints(capsys):
     for row in rows:
         assert row in printed
     assert "green light 471 ft past the target, red light 7810 ft past the target" in printed
+
+
+def test_the_planned_opening_points_are_where_a_jump_from_the_planned_exit_opens():
+    # The inversion's vector arithmetic against a direct simulation from each planned exit point.
+    wind = WindProfile.from_reports([0, 1500, 4500], [4, 9, 16], [230, 250, 265])
+    plan = plan_spot(parse_load("belly:2,tandem:1"), wind, exit_altitude=EXIT)
+    aircraft, _ = aircraft_on_track(80 * KNOT, plan.jump_run, wind.at(EXIT))
+    for spot in plan.groups:
+        kind = spot.group.kind
+        summary = simulate(
+            Scenario(
+                jumper=kind.jumper,
+                canopies=kind.canopies(0.0),
+                exit_altitude=EXIT,
+                gravity=GRAVITY,
+                wind=wind,
+                aircraft=aircraft,
+                steering=Steering(mode="target"),
+                exit_position=spot.exit_point,
+                target=(0.0, 0.0),
+            )
+        ).summary
+        assert summary.opening_east == pytest.approx(spot.opening_point[0], abs=1e-6)
+        assert summary.opening_north == pytest.approx(spot.opening_point[1], abs=1e-6)
+        # Flown to the target, a canopy the plan says reaches it lands near it.
+        assert spot.reaches
+        assert math.hypot(summary.landing_east, summary.landing_north) < 100.0
