@@ -76,9 +76,11 @@ def test_openings_command_refuses_a_jump_without_a_main(capsys):
 
 
 def test_added_mass_raises_the_canopy_force_by_its_momentum_rate():
-    # RocketPy's ellipsoid added mass, as an option computed along the trajectory: on the sport
-    # jump it raises the main's peak force by about a fifth.
-    result = JumpSpec(**JUMPS["sport-jump"].values).simulate()
+    # RocketPy's ellipsoid added mass (a round canopy's hemispheroid), as an option computed along
+    # the trajectory: on the sport jump's main as a canopy of pure drag (C_D 1.5) it raises the
+    # peak force by about a fifth.
+    values = {**JUMPS["sport-jump"].values, "canopy_kind": "drag", "canopy_cd": 1.5}
+    result = JumpSpec(**values).simulate()
     (plain,) = openings(result)
     (added,) = openings(result, added_mass=True)
     assert 1.1 < added.peak_force / plain.peak_force < 1.3

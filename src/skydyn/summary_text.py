@@ -183,7 +183,7 @@ def _horizontal_lines(result: JumpResult, system: str) -> list[str]:
             f"  landing: ground speed {speed(s.landing_ground_speed)}, vertical "
             f"{speed(s.landing_vertical_speed)}, airspeed {speed(s.landing_airspeed)}"
         )
-    return lines
+    return [part for line in lines for part in textwrap.wrap(line, 80, subsequent_indent="    ")]
 
 
 def _opening_lines(result: JumpResult, system: str) -> list[str]:
@@ -200,7 +200,7 @@ def _opening_lines(result: JumpResult, system: str) -> list[str]:
         lines.append(f"  {opening.canopy} opening: line stretch at {speed} (dynamic pressure {q})")
         lines.append(
             f"    peak force {pull} at {opening.peak_force_time:.2f} s, "
-            f"peak load {opening.peak_load_factor:.2f} g (aerodynamic force over weight)"
+            f"peak load {opening.peak_load_factor:.2f} g (force over weight)"
         )
         snatch, pflanz = opening.snatch_force, opening.pflanz_force
         unit, scale = ("lbf", POUND_FORCE) if imperial else ("N", 1.0)
