@@ -1,6 +1,7 @@
 """Filling-time inflation laws: the core against the closed forms, scaling, reefing, the presets."""
 
 import dataclasses
+import itertools
 import math
 
 import numpy as np
@@ -167,7 +168,7 @@ def test_sport_openings_come_out_at_3_to_5_g_where_the_paper_law_gives_8_to_11()
     assert 3.0 <= _fun_jump("sport-190").peak_load_factor <= 5.0
     sizes = ("sport-120", "sport-150", "sport-170", "sport-190", "sport-230", "student-260")
     loads = [_fun_jump(canopy).peak_load_factor for canopy in sizes]
-    assert all(a > b for a, b in zip(loads, loads[1:], strict=False)), loads
+    assert all(a > b for a, b in itertools.pairwise(loads)), loads
     for canopy in ("sport-120", "sport-190", "student-260"):
         assert 7.0 <= _fun_jump(canopy, "exponential").peak_load_factor <= 11.0, canopy
 
