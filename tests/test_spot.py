@@ -245,7 +245,8 @@ def test_readme_spot_example_is_what_the_command_prints(capsys):
     assert len(rows) == 4
     for row in rows:
         assert row in printed
-    assert "green light 471 ft past the target, red light 7810 ft past the target" in printed
+    green = next(line for line in block.splitlines() if "green light" in line)
+    assert green.split(" (the canopies", 1)[0] in printed
 
 
 def test_the_planned_opening_points_are_where_a_jump_from_the_planned_exit_opens():
