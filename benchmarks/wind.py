@@ -34,7 +34,9 @@ def scenarios(kind: str, n: int = N, seed: int = 1) -> list:
     rng = np.random.default_rng(seed)
     areas, exits = rng.uniform(15.0, 33.0, n), rng.uniform(3000.0, 6000.0, n)
     if kind == "calm":
-        return [Scenario(canopies=(Canopy(area=a),), exit_altitude=h) for a, h in zip(areas, exits, strict=True)]
+        return [
+            Scenario(canopies=(Canopy(area=a),), exit_altitude=h) for a, h in zip(areas, exits, strict=True)
+        ]
     from skydyn.models.flight import Aircraft, Steering
     from skydyn.models.polar import SPORT_RAM_AIR
     from skydyn.models.wind import WindProfile
@@ -43,7 +45,9 @@ def scenarios(kind: str, n: int = N, seed: int = 1) -> list:
     made = []
     for a, h in zip(areas, exits, strict=True):
         canopy = Canopy(area=a) if kind == "wind" else Canopy.ram_air(a * 0.6, SPORT_RAM_AIR, 0.93, 0.4, 0.5)
-        made.append(Scenario(canopies=(canopy,), exit_altitude=h, wind=wind, aircraft=aircraft, steering=Steering()))
+        made.append(
+            Scenario(canopies=(canopy,), exit_altitude=h, wind=wind, aircraft=aircraft, steering=Steering())
+        )
     return made
 
 
@@ -57,7 +61,7 @@ def rate(kind: str) -> tuple[float, float]:
     best = np.inf
     for _ in range(REPEAT):
         start = time.perf_counter()
-        out, status = run_packed(batch)[:2]
+        out = run_packed(batch)[0]
         best = min(best, time.perf_counter() - start)
     from skydyn.core import layout as L
 
@@ -77,13 +81,18 @@ def main() -> None:
     calm = rate("calm")
     for kind in ("calm", "wind", "gliding"):
         per_jump, steps = calm if kind == "calm" else rate(kind)
-        print(f"  {kind:<8} {per_jump * 1e3:8.3f} ms a jump  {steps / 1e6:6.2f} M steps/s  {per_jump / calm[0]:5.2f} x calm")
+        cost = per_jump / calm[0]
+        print(
+            f"  {kind:<8} {per_jump * 1e3:8.3f} ms a jump  {steps / 1e6:6.2f} M steps/s  {cost:5.2f} x calm"
+        )
     if args.tree:
         env = {**os.environ, "PYTHONPATH": str(Path(args.tree) / "src")}
         code = [sys.executable, str(Path(__file__).resolve()), "--kind", "calm"]
         before = json.loads(subprocess.run(code, env=env, capture_output=True, text=True, check=True).stdout)
-        print(f"  calm on {args.tree}: {before[0] * 1e3:8.3f} ms a jump, {before[1] / 1e6:6.2f} M steps/s; "
-              f"now {calm[0] / before[0]:5.2f} x that")
+        print(
+            f"  calm on {args.tree}: {before[0] * 1e3:8.3f} ms a jump, {before[1] / 1e6:6.2f} M steps/s; "
+            f"now {calm[0] / before[0]:5.2f} x that"
+        )
 
 
 if __name__ == "__main__":

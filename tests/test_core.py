@@ -131,7 +131,7 @@ def test_peak_refinement_is_scipys_bounded_minimiser_to_the_bit(speed, tau, dt):
     t, y = 0.0, jump.y.copy()
     for k in range(int(4 * tau / dt)):
         jump.core.derivative_at(t, y, dydt, 0, jump.m)
-        jump.core.track(tracker, k == 0, t, y, -dydt[0, L.DOWNWARD_SPEED])
+        jump.core.track(tracker, k == 0, t, y, -dydt[0, L.DOWNWARD_SPEED], L.N_STATE)
         y, t = _step(jump, t, y, dt), t + dt
     ours = jump.core.refine(DECELERATION, tracker, window, scratch, jump.m)
 

@@ -158,7 +158,7 @@ def lift_direction(re, rn, v, de, dn, ce, cn, bank):
     return le / norm, ln / norm, lu / norm
 
 
-@jit()
+@jit(inline=True)
 def flight_derivative(t, y, area, dydt, row, m):
     """Write dy/dt of the full state at (t, y) into ``dydt[row]``; (density, Mach number).
 
@@ -178,20 +178,22 @@ def flight_derivative(t, y, area, dydt, row, m):
         jumper = jumper_drag_area(q, mach_table, mach)
     else:
         jumper = q[L.Q_JUMPER_DRAG_AREA]
-    ce, cn = command(y, we, wn, q, qi)
-    de, dn = reference(re, rn, ce, cn)
-    path = math.atan2(v, re * de + rn * dn)  # below the horizon, in the reference heading's plane
-    lift = q[L.Q_JUMPER_LIFT_AREA]
-    if lift != 0.0:
-        lift *= attitude_factor(path, q[L.Q_JUMPER_DRAG_AREA], lift)
+    lift = 0.0
     scale = 1.0
-    canopies = 0.0
-    if qi[L.QI_OPEN] > 0:
-        canopies = area
-        canopy_lift_area, stalled, flying = canopy_lift(t, path, qi, m[5], m[6], m[7], m[8])
-        canopies += stalled
-        scale = 1.0 - flying
-        lift = lift * scale + canopy_lift_area
+    canopies = area if qi[L.QI_OPEN] > 0 else 0.0
+    ce = cn = de = dn = 0.0
+    if qi[L.QI_LIFT] != 0:  # lift or a gliding canopy: steered, and off its trim path
+        ce, cn = command(y, we, wn, q, qi)
+        de, dn = reference(re, rn, ce, cn)
+        path = math.atan2(v, re * de + rn * dn)  # below the horizon, in the reference heading's plane
+        lift = q[L.Q_JUMPER_LIFT_AREA]
+        if lift != 0.0:
+            lift *= attitude_factor(path, q[L.Q_JUMPER_DRAG_AREA], lift)
+        if qi[L.QI_OPEN] > 0:
+            canopy_lift_area, stalled, flying = canopy_lift(t, path, qi, m[5], m[6], m[7], m[8])
+            canopies += stalled
+            scale = 1.0 - flying
+            lift = lift * scale + canopy_lift_area
     vertical = jumper * scale + canopies
     horizontal = jumper * q[L.Q_HORIZONTAL_RATIO] * scale + canopies
     clamped = min(max(h, q[L.Q_LOWER]), q[L.Q_TOP])

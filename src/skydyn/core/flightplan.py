@@ -82,7 +82,9 @@ def canopy_flying(qi, canopy_f, canopy_i, opened):
 def fix_command(h, jf, ji, m):
     """Fix the segment's heading command at altitude h; the next pattern height below, or -inf."""
     q, qi = m[0], m[1]
-    if not canopy_flying(qi, m[5], m[6], m[7]):
+    flying = canopy_flying(qi, m[5], m[6], m[7])
+    qi[L.QI_LIFT] = 1 if flying or jf[L.JF_JUMPER_LIFT_AREA] != 0.0 else 0
+    if not flying:
         _heading(q, jf[L.JF_FREEFALL_HEADING])
         qi[L.QI_COMMAND] = L.COMMAND_FIXED
         return -np.inf

@@ -242,7 +242,8 @@ QI_CELLS = 5
 QI_ROW = 6  # the row of ``rows`` that applies in [Q_ROW_LOW, Q_ROW_HIGH)
 QI_STATE = 7  # the components integrated: VERTICAL_STATE or N_STATE
 QI_COMMAND = 8  # COMMAND_*: the segment's heading command
-N_QI = 9
+QI_LIFT = 9  # 1 when the segment's body has lift or a gliding canopy is out (it is steered)
+N_QI = 10
 
 #: Outcomes of locating an event.
 ROOT_OK = 0

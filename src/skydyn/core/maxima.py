@@ -36,34 +36,37 @@ MACH = 1
 
 
 @jit(inline=True)
-def _put(tracker, slot, t, y):
+def _put(tracker, slot, t, y, n):
     tracker[slot] = t
-    for i in range(L.N_STATE):
+    for i in range(n):
         tracker[slot + 1 + i] = y[i]
 
 
 @jit(inline=True)
-def _copy(tracker, source, target):
-    for i in range(1 + L.N_STATE):
+def _copy(tracker, source, target, n):
+    for i in range(1 + n):
         tracker[target + i] = tracker[source + i]
 
 
 @jit(inline=True)
-def track(tracker, first, t, y, value):
-    """Add the output point (t, y) with ``value`` to the tracker (``first``: the segment's first)."""
+def track(tracker, first, t, y, value, n):
+    """Add the output point (t, y) with ``value`` to the tracker (``first``: the segment's first);
+    ``n`` the state's integrated components (a vertical jump's others never change)."""
+    if first:
+        n = L.N_STATE  # every slot whole once a segment
     if first or value > tracker[T_BEST]:
         if first:
-            _put(tracker, T_LOW, t, y)
+            _put(tracker, T_LOW, t, y, n)
         else:
-            _copy(tracker, T_PREVIOUS, T_LOW)
+            _copy(tracker, T_PREVIOUS, T_LOW, n)
         tracker[T_BEST] = value
         tracker[T_WAITING] = 1.0
-        _put(tracker, T_AT, t, y)
-        _put(tracker, T_HIGH, t, y)
+        _put(tracker, T_AT, t, y, n)
+        _put(tracker, T_HIGH, t, y, n)
     elif tracker[T_WAITING] != 0.0:
         tracker[T_WAITING] = 0.0
-        _put(tracker, T_HIGH, t, y)
-    _put(tracker, T_PREVIOUS, t, y)
+        _put(tracker, T_HIGH, t, y, n)
+    _put(tracker, T_PREVIOUS, t, y, n)
 
 
 @jit()

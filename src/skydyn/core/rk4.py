@@ -20,6 +20,21 @@ from .rhs import derivative, derivative_at
 
 
 @jit(inline=True)
+def _combine(target, y, a, k, row, n):
+    """``target = y + a k[row]`` over the first n components (n a literal: the loop unrolls)."""
+    for i in range(n):
+        target[i] = y[i] + a * k[row, i]
+
+
+@jit(inline=True)
+def _finish(y_new, stage, y, sixth, k, n):
+    """The RK4 combination of k1-k4 into ``y_new`` (and the last stage's state)."""
+    for i in range(n):
+        y_new[i] = y[i] + sixth * (k[0, i] + 2.0 * k[1, i] + 2.0 * k[2, i] + k[3, i])
+        stage[i] = y_new[i]
+
+
+@jit(inline=True)
 def rk4_stages(t, y, dt, k, area_end, t_new, y_new, stage, m):
     """One RK4 step of length dt from (t, y) into ``y_new``, and the right-hand side at its end.
 
@@ -29,7 +44,7 @@ def rk4_stages(t, y, dt, k, area_end, t_new, y_new, stage, m):
     states. Returns the density, Mach number and canopy drag area at the step's end.
     """
     qi, canopy_f, canopy_i, opened, stretch = m[1], m[5], m[6], m[7], m[8]
-    n = qi[L.QI_STATE]
+    vertical = qi[L.QI_STATE] == L.VERTICAL_STATE
     half = 0.5 * dt
     t_half = t + half
     area_half = 0.0
@@ -42,17 +57,21 @@ def rk4_stages(t, y, dt, k, area_end, t_new, y_new, stage, m):
             area_new = canopy_area(t_new, qi, canopy_f, canopy_i, opened, stretch)
         if s <= 2:
             ts, area = t_half, area_half
-            for i in range(n):
-                stage[i] = y[i] + half * k[s - 1, i]
+            if vertical:
+                _combine(stage, y, half, k, s - 1, L.VERTICAL_STATE)
+            else:
+                _combine(stage, y, half, k, s - 1, L.N_STATE)
         elif s == 3:
             ts, area = t + dt, area_end
-            for i in range(n):
-                stage[i] = y[i] + dt * k[2, i]
+            if vertical:
+                _combine(stage, y, dt, k, 2, L.VERTICAL_STATE)
+            else:
+                _combine(stage, y, dt, k, 2, L.N_STATE)
         else:
-            sixth = dt / 6.0
-            for i in range(n):
-                y_new[i] = y[i] + sixth * (k[0, i] + 2.0 * k[1, i] + 2.0 * k[2, i] + k[3, i])
-                stage[i] = y_new[i]
+            if vertical:
+                _finish(y_new, stage, y, dt / 6.0, k, L.VERTICAL_STATE)
+            else:
+                _finish(y_new, stage, y, dt / 6.0, k, L.N_STATE)
             ts, area = t_new, area_new
         rho, mach = derivative(ts, stage, area, k, s, m)
         if s == 4:

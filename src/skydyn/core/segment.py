@@ -73,8 +73,8 @@ def start_segment(t, y, ys, ev, before, acc, book, trackers, series, phase, m):
         fail(acc, book, L.STATUS_NON_FINITE, t, y[L.ALTITUDE], y[L.DOWNWARD_SPEED])
         return area, rho, mach
     note_speed(t, y, acc)
-    track(trackers[MACH], True, t, y, mach)
-    track(trackers[DECELERATION], True, t, y, -a)
+    track(trackers[MACH], True, t, y, mach, L.N_STATE)
+    track(trackers[DECELERATION], True, t, y, -a, L.N_STATE)
     if book[L.B_RECORD] != 0 and book[L.B_SEGMENTS] == 0:
         record_point(series, book, t, y, k[0], phase, m)
     return area, rho, mach
@@ -197,6 +197,14 @@ def take_crossing(t, y, step, y_new, delta, e, ev, acc, book, ys, hits, m):
         record_hit(hits, book, kind, ev_canopy[e], hit_t, hit)
 
 
+@jit(inline=True)
+def _advance(y, y_new, k, n):
+    """The step's end becomes its start: the state and k1 (n a literal: the loop unrolls)."""
+    for i in range(n):
+        y[i] = y_new[i]
+        k[0, i] = k[4, i]
+
+
 @jit()
 def integrate_segment(
     dt, area, rho, mach, ev, before, after, order, deltas, acc, book, ys, trackers, series, hits, phase, m
@@ -262,18 +270,19 @@ def integrate_segment(
                 end_at_event(hit_t, ys, acc, book, trackers, series, phase, m)
                 return
         t = t_new
-        for i in range(n_state):
-            y[i] = y_new[i]
-            k[0, i] = k[4, i]
+        if n_state == L.VERTICAL_STATE:
+            _advance(y, y_new, k, L.VERTICAL_STATE)
+        else:
+            _advance(y, y_new, k, L.N_STATE)
         area = area_new
         rho = rho_new
         mach = mach_new
         for e in range(n_events):
             before[e] = after[e]
         note_speed(t, y, acc)
-        track(mach_tracker, False, t, y, mach)
+        track(mach_tracker, False, t, y, mach, n_state)
         if with_canopy:
-            track(decel_tracker, False, t, y, -a_new)
+            track(decel_tracker, False, t, y, -a_new, n_state)
         if record:
             record_point(series, book, t, y, k[0], phase, m)
     acc[L.A_T] = t
@@ -289,8 +298,9 @@ def end_at_event(t, ys, acc, book, trackers, series, phase, m):
     derivative_at(t, y, ys, Y_SCRATCH, m)
     a = ys[Y_SCRATCH, L.DOWNWARD_SPEED]
     note_speed(t, y, acc)
-    track(trackers[MACH], False, t, y, mach_number(y, m))
-    track(trackers[DECELERATION], False, t, y, -a)
+    n_state = m[1][L.QI_STATE]
+    track(trackers[MACH], False, t, y, mach_number(y, m), n_state)
+    track(trackers[DECELERATION], False, t, y, -a, n_state)
     if book[L.B_RECORD] != 0:
         record_point(series, book, t, y, ys[Y_SCRATCH], phase, m)
 
