@@ -107,6 +107,7 @@ def figure_jump(result: JumpResult, title: str | None = None, units: str = "si")
     """Altitude, speed and acceleration [g] against time, events marked, in ``units`` (si or imperial);
     a jump that moves horizontally gets the plan view of :func:`skydyn.plotting.plan.plan_figure`."""
     from ..io.units import convert_si, unit_label
+    from .opening_marks import mark_openings
     from .plan import plan_figure
 
     figure, (ax_h, ax_v, ax_a) = (
@@ -144,6 +145,8 @@ def figure_jump(result: JumpResult, title: str | None = None, units: str = "si")
             linestyle="none",
             label=f"peak opening {s.peak_deceleration_g:.2f} g",
         )
+    mark_openings(ax_a, result, units)
+    if ax_a.get_legend_handles_labels()[1]:
         ax_a.legend(loc="lower left", fontsize="small")
     ax_a.set_ylabel("acceleration [g]\n(+ down)")
     ax_a.set_xlabel("time since exit [s]")
