@@ -79,10 +79,11 @@ def test_a_noiseless_log_leaves_only_the_exit_timing(windy):
 
 
 def test_a_real_log_against_its_fitted_scenario(byron_fit):
-    """The fitted scenario reproduces the freefall time and the deployment height by construction;
-    its one drag area cannot follow a head-down dive then a belly slow-down, and the residuals
-    say where: the log peaks about 21 m/s faster than the simulation."""
-    _, result = byron_fit
+    """The fitted scenario's one drag area reproduces the freefall time and the deployment height by
+    construction; it cannot follow a head-down dive then a belly slow-down, and the residuals say
+    where: the log peaks about 21 m/s faster. Its drag schedule follows the dive."""
+    path, scheduled = byron_fit
+    result = load_scenario(path).spec().replace(drag_schedule=None).simulate()  # the one drag area
     comparison = compare_jump(result, read_track(BYRON))
     events = {name: (logged, simulated) for name, _, logged, simulated in comparison.events}
     logged, simulated = events["freefall time"]
@@ -96,6 +97,9 @@ def test_a_real_log_against_its_fitted_scenario(byron_fit):
     assert "track" not in freefall  # a vertical scenario: only the log moves horizontally
     text = comparison_text(comparison)
     assert "freefall time            41.39 s     41.39 s      +0.00 s" in text
+    # The file's drag schedule (its fitted segments) follows the dive: 4.6 m/s rms, peak 97.9 m/s.
+    followed = compare_jump(scheduled, read_track(BYRON)).residuals("freefall")
+    assert followed["vertical_speed"].rms < 0.5 * freefall["vertical_speed"].rms
 
 
 def test_simulate_compare_prints_the_table_and_json_block(byron_fit, tmp_path, capsys):

@@ -47,7 +47,7 @@ class _Jump:
         jump = open_jump(scenario, t_max, record=True)
         self.core, self.m, self.work, self.book = jump.core, jump.m, jump.work, jump.book
         self.breakpoints, self.pieces = jump.breakpoints, jump.pieces
-        self.winds, self.jf, self.ji = jump.winds, jump.jf, jump.ji
+        self.winds, self.jf, self.ji, self.schedule = jump.winds, jump.jf, jump.ji, jump.schedule
         self.hits = np.zeros((2 * len(scenario.canopies) + 2, L.N_H))
         self.deploys = np.zeros((max(len(scenario.canopies), 1), L.N_D))
         self.scratch = np.zeros((6, L.N_STATE))
@@ -75,6 +75,8 @@ class _Jump:
         core.deploy_due(t, self.full(y), work[11], book, work[3], work[5], m, self.hits, self.deploys)
         next_layer = core.fix_piece(y[L.ALTITUDE], m[0][L.Q_GROUND], self.breakpoints, -1, self.pieces, m)
         next_level = core.fix_flight(self.full(y), self.jf, self.ji, self.winds, m)
+        next_row, row_level = core.fix_schedule(t, y[L.ALTITUDE], self.ji, self.schedule, m[0], m[1])
+        next_level = max(next_level, row_level)
         mach_now = self.mach(y) if m[1][L.QI_MACH] != 0 else 0.0
         core.plan_events(next_layer, next_level, mach_now, book, work[3], work[6], m)
         kinds, canopies, directions, terminals, levels = work[6]
@@ -90,7 +92,7 @@ class _Jump:
             event.kind = int(kinds[e])  # type: ignore[attr-defined]
             event.canopy = int(canopies[e])  # type: ignore[attr-defined]
             functions.append(event)
-        return float(core.segment_end_time(t, t_max, m)), functions
+        return min(float(core.segment_end_time(t, t_max, m)), max(float(next_row), t)), functions
 
 
 def simulate_dop853(scenario: Scenario, *, dt: float, t_max: float, rtol: float, atol: float) -> JumpResult:

@@ -45,6 +45,8 @@ def _jump(
     mach_table = mach[start : start + ji[L.JI_MACH_COUNT]]
     start = ji[L.JI_WIND_START]
     jump_winds = winds[start : start + ji[L.JI_WIND_COUNT]]
+    start = ji[L.JI_SCHEDULE_START]
+    schedule = mach[start : start + ji[L.JI_SCHEDULE_COUNT]]
     return run_jump(
         jump_f[j],
         ji,
@@ -58,6 +60,7 @@ def _jump(
         pieces,
         cells,
         jump_winds,
+        schedule,
         work,
         out,
         series,

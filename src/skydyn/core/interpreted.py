@@ -33,6 +33,7 @@ from . import (
     phases,
     rhs,
     rk4,
+    schedule,
     segment,
     triggers,
 )
@@ -47,6 +48,7 @@ _MODULES = (
     gravity,
     drag,
     triggers,
+    schedule,
     flight,
     rhs,
     rk4,

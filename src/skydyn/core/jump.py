@@ -24,6 +24,7 @@ from .layout import N_Y, Y_NOW
 from .maxima import N_TRACKER
 from .phases import deploy_due, fix_piece, plan_events, segment_end_time
 from .rhs import mach_number
+from .schedule import fix_schedule
 from .segment import finish_segment, integrate_segment, segment_phase, start_segment
 
 
@@ -137,6 +138,7 @@ def run_jump(
     pieces,
     cells,
     winds,
+    schedule,
     work,
     out,
     series,
@@ -145,7 +147,8 @@ def run_jump(
 ):
     """Simulate one jump and write its summary into ``out`` (``OUTPUT_FIELDS``); its status.
 
-    ``winds`` is the jump's wind table (``W_*`` columns, lowest level first; no rows: calm).
+    ``winds`` is the jump's wind table (``W_*`` columns, lowest level first; no rows: calm), and
+    ``schedule`` its jumper's drag schedule (:mod:`skydyn.core.schedule`; no rows: none).
 
     ``series``, ``hits`` and ``deploys`` receive the output points, events and deployments when
     ``ji[JI_RECORD]`` is set (rows beyond their size are counted, not written).
@@ -170,6 +173,9 @@ def run_jump(
         next_layer = fix_piece(y[L.ALTITUDE], q[L.Q_GROUND], breakpoints, ji[L.JI_DENSITY_TABLE], pieces, m)
         acc[L.A_T_END] = segment_end_time(t, t_max, m)
         next_level = fix_flight(y, jf, ji, winds, m)
+        next_row, row_level = fix_schedule(t, y[L.ALTITUDE], ji, schedule, q, qi)
+        acc[L.A_T_END] = min(acc[L.A_T_END], max(next_row, t))
+        next_level = max(next_level, row_level)
         mach_now = mach_number(y, m) if qi[L.QI_MACH] != 0 else 0.0
         plan_events(next_layer, next_level, mach_now, book, pending, ev, m)
         book[L.B_ENDED_BY] = -1

@@ -82,7 +82,10 @@ JI_HORIZONTAL = 8  # 1: integrate the horizontal motion (N_STATE components), 0:
 JI_WIND_START = 9  # rows of the wind pool ``winds`` (W_*), lowest first
 JI_WIND_COUNT = 10
 JI_STEERING = 11  # STEER_*: how a lifting canopy is flown
-N_JI = 12
+JI_SCHEDULE = 12  # SCHEDULE_*: the jumper's drag area in time or height (skydyn.core.schedule)
+JI_SCHEDULE_START = 13  # its rows in the Mach-table pool: (time [s] or height [m], factor [-])
+JI_SCHEDULE_COUNT = 14
+N_JI = 15
 
 # --- per canopy -----------------------------------------------------------------------------------
 CF_DRAG_AREA = 0  # full Cd*A [m^2]
@@ -167,6 +170,14 @@ W_EAST = 1
 W_NORTH = 2
 N_W = 3
 
+#: The jumper's drag schedule (``JI_SCHEDULE``): by time after exit or height above ground, linear
+#: between rows or held from each row.
+SCHEDULE_NONE = 0
+SCHEDULE_TIME_LINEAR = 1
+SCHEDULE_TIME_STEP = 2
+SCHEDULE_HEIGHT_LINEAR = 3
+SCHEDULE_HEIGHT_STEP = 4
+
 #: How a lifting canopy is steered (``JI_STEERING``).
 STEER_FIXED = 0  # a fixed heading
 STEER_INTO_WIND = 1  # facing the wind at its height
@@ -231,7 +242,10 @@ Q_COMMAND_ANGLE = 32  # COMMAND_WIND: the heading's angle from the wind's direct
 Q_TARGET_EAST = 33
 Q_TARGET_NORTH = 34
 Q_BANK = 35
-N_Q = 36
+Q_SCHEDULE_AT = 36  # the segment's piece of the drag schedule: its start, factor there, slope
+Q_SCHEDULE_FACTOR = 37
+Q_SCHEDULE_SLOPE = 38
+N_Q = 39
 
 QI_GRAVITY = 0
 QI_AIR = 1
@@ -243,7 +257,8 @@ QI_ROW = 6  # the row of ``rows`` that applies in [Q_ROW_LOW, Q_ROW_HIGH)
 QI_STATE = 7  # the components integrated: VERTICAL_STATE or N_STATE
 QI_COMMAND = 8  # COMMAND_*: the segment's heading command
 QI_LIFT = 9  # 1 when the segment's body has lift or a gliding canopy is out (it is steered)
-N_QI = 10
+QI_SCHEDULE = 10  # SCHEDULE_* of the segment
+N_QI = 11
 
 #: Outcomes of locating an event.
 ROOT_OK = 0

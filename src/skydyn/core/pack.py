@@ -186,6 +186,15 @@ class _Pool:
             self.winds.extend(zip(wind.altitudes, wind.east, wind.north, strict=True))
         return start, len(wind.altitudes)
 
+    def schedule(self, rows: tuple[tuple[float, float], ...]) -> tuple[int, int]:
+        """(start, count) of a drag schedule's (time or height, factor) rows in the table pool."""
+        start = self._mach_index.get(("schedule", rows))
+        if start is None:
+            start = len(self.mach)
+            self._mach_index[("schedule", rows)] = start
+            self.mach.extend(rows)
+        return start, len(rows)
+
     def mach_table(self, table: MachTable) -> tuple[int, int]:
         """(start, count) of a Mach table's rows in the pool."""
         key = (table.mach, table.drag_coefficient)
@@ -282,6 +291,17 @@ def _pack_jump(scenario: Any, jf: NDArray[np.float64], ji: NDArray[np.int64], po
     names = [c.name for c in scenario.canopies]
     ji[L.JI_MAIN] = names.index("main") if "main" in names else -1
     _pack_horizontal(scenario, jf, ji, pool)
+    schedule = jumper.drag_schedule
+    if schedule is not None:
+        kinds = {
+            ("time", "linear"): L.SCHEDULE_TIME_LINEAR,
+            ("time", "step"): L.SCHEDULE_TIME_STEP,
+            ("height", "linear"): L.SCHEDULE_HEIGHT_LINEAR,
+            ("height", "step"): L.SCHEDULE_HEIGHT_STEP,
+        }
+        ji[L.JI_SCHEDULE] = kinds[(schedule.by, schedule.transition)]
+        rows = tuple((x, area / jumper.drag_area) for x, area in schedule.rows)
+        ji[L.JI_SCHEDULE_START], ji[L.JI_SCHEDULE_COUNT] = pool.schedule(rows)
 
 
 def _pack_horizontal(scenario: Any, jf: NDArray[np.float64], ji: NDArray[np.int64], pool: _Pool) -> None:

@@ -27,6 +27,7 @@ from .drag import canopy_area, jumper_drag_area
 from .flight import airspeed, flight_derivative, flight_relaxation_rate
 from .gravity import gravity
 from .jit import jit
+from .schedule import schedule_factor
 
 RK4_STABILITY_LIMIT = L.RK4_STABILITY_LIMIT
 
@@ -51,6 +52,8 @@ def derivative(t, y, area, dydt, row, m):
         jumper = jumper_drag_area(q, mach_table, mach)
     else:
         jumper = q[L.Q_JUMPER_DRAG_AREA]
+    if qi[L.QI_SCHEDULE] != L.SCHEDULE_NONE:
+        jumper *= schedule_factor(t, h, q, qi)
     total = jumper + area if qi[L.QI_OPEN] > 0 else jumper
     g = gravity(q, qi, h)
     clamped = h
@@ -93,5 +96,7 @@ def relaxation_rate(t, y, area, mach, rho_now, m):
     if qi[L.QI_STATE] != L.VERTICAL_STATE:
         return flight_relaxation_rate(y, area, t, mach, rho, m)
     jumper = jumper_drag_area(q, mach_table, mach) if qi[L.QI_MACH] != 0 else q[L.Q_JUMPER_DRAG_AREA]
+    if qi[L.QI_SCHEDULE] != L.SCHEDULE_NONE:
+        jumper *= schedule_factor(t, h, q, qi)
     total = jumper + area if qi[L.QI_OPEN] > 0 else jumper
     return total * rho * abs(y[L.DOWNWARD_SPEED]) / q[L.Q_MASS]

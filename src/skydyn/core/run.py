@@ -108,6 +108,7 @@ def core_functions(scenario: Any) -> Any:
             phases,
             rhs,
             rk4,
+            schedule,
             segment,
         )
         from .jit import compile_core
@@ -122,6 +123,7 @@ def core_functions(scenario: Any) -> Any:
             flightplan,
             rhs,
             rk4,
+            schedule,
             events,
             maxima,
             phases,
@@ -158,6 +160,8 @@ def open_jump(scenario: Any, t_max: float = 3000.0, record: bool = True) -> Any:
     mach_table = batch.mach[start : start + count]
     start, count = ji[L.JI_WIND_START], ji[L.JI_WIND_COUNT]
     winds = batch.winds[start : start + count]
+    start, count = ji[L.JI_SCHEDULE_START], ji[L.JI_SCHEDULE_COUNT]
+    schedule = batch.mach[start : start + count]
     work = core.new_workspace(batch.canopy_f.shape[1], batch.mach.shape[0])
     core.start_jump(batch.jump_f[0], ji, batch.air_f[air], batch.air_i[air], work)
     work[12][L.B_RECORD] = 1 if record else 0
@@ -181,6 +185,7 @@ def open_jump(scenario: Any, t_max: float = 3000.0, record: bool = True) -> Any:
         breakpoints=breakpoints,
         pieces=batch.pieces,
         winds=winds,
+        schedule=schedule,
         jf=batch.jump_f[0],
         ji=ji,
         y=work[13][0].copy(),

@@ -12,6 +12,7 @@ logged canopy sink rate at the canopy's mean height.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -21,6 +22,7 @@ from ..checks import ParameterError, check_range
 from ..constants import STANDARD_GRAVITY
 from ..models.atmosphere import get_atmosphere
 from ..models.bodies import Jumper
+from ..models.schedule import DragSchedule
 from ..scenario import Scenario
 from ..simulation import simulate
 from .events import JumpEvents, find_events
@@ -147,6 +149,34 @@ def _canopy_area(analysis: LogAnalysis) -> float | None:
     return 2.0 * analysis.mass * STANDARD_GRAVITY / (rho * CANOPY_CD * polar.sink_rate**2)
 
 
+def drag_schedule(analysis: LogAnalysis) -> str:
+    """The fitted segments as a drag schedule's text (:func:`skydyn.spec.flight.parse_drag_schedule`):
+    each segment's drag area at its middle, in seconds after exit, all scaled by the one factor that
+    makes the schedule's fall reach the deployment height in the logged freefall time (the fit's
+    drag areas are per fix, the factor a few per cent)."""
+    from scipy.optimize import brentq  # lazily: importing skydyn stays light
+
+    e = analysis.events
+    exit_time = e.exit_time or 0.0
+    rows = [(max(0.5 * (fit.start + fit.end) - exit_time, 0.0), fit.drag_area) for fit in analysis.segments]
+    kept = tuple(row for k, row in enumerate(rows) if k == 0 or row[0] > rows[k - 1][0])
+
+    def miss(factor: float) -> float:
+        schedule = DragSchedule("time", tuple((t, area * factor) for t, area in kept))
+        scenario = _fall_scenario(analysis, kept[0][1])
+        scenario = dataclasses.replace(
+            scenario, jumper=dataclasses.replace(scenario.jumper, drag_schedule=schedule)
+        )
+        result = simulate(scenario)
+        reached = np.interp(-e.deploy_altitude, -result.altitude, result.time)  # type: ignore[operator]
+        return float(reached) - float(e.freefall_time)  # type: ignore[arg-type]
+
+    factor = 1.0
+    if e.freefall_time is not None and e.deploy_altitude is not None and miss(0.5) < 0 < miss(2.0):
+        factor = float(brentq(miss, 0.5, 2.0, xtol=1e-6))
+    return "time: " + ", ".join(f"{t:.2f} {area * factor:.4f}" for t, area in kept)
+
+
 def scenario_toml(analysis: LogAnalysis) -> str:
     """A scenario file reproducing the logged jump's vertical part (see the module's description)."""
     e = analysis.events
@@ -157,13 +187,14 @@ def scenario_toml(analysis: LogAnalysis) -> str:
         f"# Freefall {e.freefall_time:.1f} s from the exit to the deployment; "
         f"exit weight {analysis.mass:g} kg",
         "# (assumed: the log gives only drag area over mass).",
-        "# Drag areas by segment of the freefall (skydyn's jumper has one; the one below",
-        "# reproduces the logged freefall time, so it deploys faster than the logged",
-        f"# {e.deploy_speed:.1f} m/s when the jumper slowed down to deploy):",
+        "# Drag areas by segment of the freefall, flown as the jumper's drag schedule (linear",
+        "# between the segments' middles); drag_area is the one drag area that alone reproduces",
+        "# the logged freefall time, the reference a Mach table would be scaled from:",
     ]
+    exit_time = e.exit_time or 0.0
     for fit in analysis.segments:
         lines.append(
-            f"#   {fit.start - (e.exit_time or 0.0):5.1f} to {fit.end - (e.exit_time or 0.0):5.1f} s, "
+            f"#   {fit.start - exit_time:5.1f} to {fit.end - exit_time:5.1f} s, "
             f"{fit.top - e.ground_elevation:5.0f} to {fit.bottom - e.ground_elevation:5.0f} m AGL: "
             f"{fit.drag_area:.4f} +- {fit.uncertainty:.4f} m^2"
         )
@@ -177,6 +208,7 @@ def scenario_toml(analysis: LogAnalysis) -> str:
         "[jumper]",
         f'mass = "{analysis.mass:g} kg"',
         f'drag_area = "{drag_area:.4f} m^2"',
+        *([f'drag_schedule = "{drag_schedule(analysis)}"'] if analysis.segments else []),
         "",
     ]
     canopy = _canopy_area(analysis)

@@ -10,6 +10,7 @@ from ..constants import STANDARD_GRAVITY
 from .aerodynamics import MachTable
 from .inflation import ExponentialInflation, InflationLaw
 from .polar import GlidePolar
+from .schedule import DragSchedule
 from .triggers import AltitudeTrigger, Trigger
 
 #: Density [kg/m^3] and gravity [m/s^2] of the U.S. Standard Atmosphere at sea level, the
@@ -51,6 +52,10 @@ class Jumper:
     lift_coefficient : float
         Trim lift coefficient on ``area`` [-], in [0, 5]: a wingsuit or a tracking suit flies
         (:mod:`skydyn.models.polar`). Default 0: drag only.
+    drag_schedule : DragSchedule, optional
+        The freefall drag area through the fall, by time or height, as the body changes
+        position (:mod:`skydyn.models.schedule`); it replaces ``drag_area`` (and scales a Mach
+        table's drag by its ratio to it). Default none.
 
     Use :meth:`from_drag_area` when only the product ``Cd * A`` is known.
     """
@@ -60,6 +65,7 @@ class Jumper:
     area: float = 0.7
     horizontal_drag_ratio: float = 1.0
     lift_coefficient: float = 0.0
+    drag_schedule: DragSchedule | None = None
 
     def __post_init__(self) -> None:
         check_range("mass", self.mass, 0.0, 1000.0, "kg", low_open=True)

@@ -18,6 +18,7 @@ from ..checks import ParameterError, check_range
 from ..models.bodies import Canopy, Jumper
 from ..models.flight import Aircraft, Steering
 from ..models.polar import SPORT_RAM_AIR
+from ..models.schedule import DragSchedule
 from ..models.wind import CALM, MAX_WIND_SPEED, WindProfile, wind_report
 
 if TYPE_CHECKING:
@@ -29,6 +30,7 @@ __all__ = [
     "horizontal",
     "main_canopy",
     "mean_wind",
+    "parse_drag_schedule",
     "wind_profile",
 ]
 
@@ -181,12 +183,42 @@ def horizontal(spec: JumpSpec) -> dict[str, Any]:
 
 
 def flying_jumper(spec: JumpSpec, jumper: Jumper) -> Jumper:
-    """``jumper`` with the spec's horizontal drag ratio and freefall lift coefficient."""
+    """``jumper`` with the spec's horizontal drag ratio, freefall lift coefficient and drag schedule."""
+    schedule = None if spec.drag_schedule is None else parse_drag_schedule(spec.drag_schedule)
     return dataclasses.replace(
         jumper,
         horizontal_drag_ratio=spec.horizontal_drag_ratio,
         lift_coefficient=spec.jumper_lift_coefficient,
+        drag_schedule=schedule,
     )
+
+
+def parse_drag_schedule(text: str) -> DragSchedule:
+    """A drag schedule from text: ``"time: 0 0.5, 8 0.14"`` or ``"height step: 3000ft 0.5, 900m 0.14"``.
+
+    Each row is a time [s] or a height above ground [m], then a drag area [m^2], either with a unit.
+    """
+    from ..io.units import parse_quantity
+
+    head, _, body = str(text).partition(":")
+    words = head.split()
+    if not body.strip() or not words or words[0] not in ("time", "height") or len(words) > 2:
+        raise ParameterError(
+            f"drag_schedule = {text!r} is not a schedule; give 'time: 0 0.5, 8 0.14, ...' or "
+            "'height step: 3000ft 0.5, 1500ft 0.14' (rows of a time or height and a drag area)"
+        )
+    by, transition = words[0], words[1] if len(words) == 2 else "linear"
+    rows = []
+    for k, entry in enumerate(body.split(",")):
+        parts = entry.split()
+        if len(parts) != 2:
+            raise ParameterError(
+                f"drag_schedule row {k} = {entry.strip()!r} is not 'TIME_OR_HEIGHT DRAG_AREA'"
+            )
+        x = parse_quantity(f"drag_schedule {by}[{k}]", parts[0], "time" if by == "time" else "length")
+        area = parse_quantity(f"drag_schedule drag area[{k}]", parts[1], "area")
+        rows.append((x, area))
+    return DragSchedule(by, tuple(rows), transition)
 
 
 def main_canopy(spec: JumpSpec, **options: Any) -> Canopy:

@@ -123,6 +123,17 @@ class FlightFields:
             "freefall trim lift coefficient on the area (wingsuit)",
         ),
     )
+    drag_schedule: str | None = field(
+        default=None,
+        metadata=_m(
+            "jumper",
+            "drag_schedule",
+            None,
+            "the freefall drag area as the body changes position: 'time: 0 0.5, 8 0.14, 40 0.14, "
+            "45 0.5' (seconds after exit, m^2) or 'height step: 3000ft 0.5, ...'; linear between "
+            "rows unless 'step'",
+        ),
+    )
     # A ram-air main
     canopy_kind: str = field(
         default="drag",

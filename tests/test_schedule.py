@@ -1,0 +1,110 @@
+"""A body that changes position: the drag schedule against closed forms, DOP853, and a real log.
+
+- a step schedule in constant-density air is the closed-form fall with a drag area that changes
+  at the row (tanh from rest, then the approach to the new terminal speed);
+- a linear schedule: RK4 against DOP853, and RK4's fourth order through the rows' kinks;
+- a height schedule switches at its height (the row is an event);
+- the schedule ``skydyn log fit`` writes reproduces a speed jump's freefall better than its one
+  drag area.
+"""
+
+import dataclasses
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from skydyn import ConstantDensity, Jumper, Scenario, simulate
+from skydyn.checks import ParameterError
+from skydyn.cli import main
+from skydyn.io.scenario_file import load_scenario
+from skydyn.logs import read_track
+from skydyn.logs.events import find_events
+from skydyn.models.schedule import DragSchedule
+from skydyn.spec import JumpSpec
+from skydyn.spec.flight import parse_drag_schedule
+
+G, MASS, RHO = 9.81, 80.0, 1.225
+BYRON = Path(__file__).parent / "data" / "flysight" / "fs1-speed" / "ciurana-2019-05-25-18-12-08.CSV"
+
+
+def _fall(schedule, t_max=40.0, **options):
+    jumper = dataclasses.replace(Jumper.from_drag_area(MASS, 0.5), drag_schedule=schedule)
+    scenario = Scenario(
+        jumper=jumper, canopies=(), exit_altitude=8000.0, atmosphere=ConstantDensity(RHO), gravity=G
+    )
+    return simulate(scenario, t_max=t_max, **options)
+
+
+def _terminal(area):
+    return math.sqrt(2 * MASS * G / (RHO * area))
+
+
+def test_a_step_schedule_is_the_closed_form_fall_with_a_change_of_drag():
+    # 0.5 m^2 to 12 s, then 0.15 m^2 (a dive to head-down): from rest v = V1 tanh(g t / V1); after
+    # the switch, below the new terminal speed V2, v = V2 tanh(g (t - 12) / V2 + atanh(v1 / V2)).
+    r = _fall(DragSchedule("time", ((0.0, 0.5), (12.0, 0.15)), "step"))
+    v1, v2 = _terminal(0.5), _terminal(0.15)
+    at_switch = v1 * math.tanh(G * 12.0 / v1)
+    expected = np.where(
+        r.time <= 12.0,
+        v1 * np.tanh(G * r.time / v1),
+        v2 * np.tanh(G * (r.time - 12.0) / v2 + math.atanh(at_switch / v2)),
+    )
+    np.testing.assert_allclose(r.speed, expected, rtol=1e-8)
+    assert 12.0 in r.time  # the row is stepped to exactly
+
+
+def _linear(dt, method="rk4"):
+    schedule = DragSchedule("time", ((3.0, 0.5), (9.0, 0.14), (25.0, 0.14), (31.0, 0.45)))
+    s = _fall(schedule, t_max=35.0, dt=dt, method=method, rtol=1e-12, atol=1e-10).summary
+    return s.final_altitude, s.final_speed
+
+
+def test_a_linear_schedule_keeps_rk4s_order_and_agrees_with_dop853():
+    reference = _linear(0.01, "dop853")
+    errors = [abs(_linear(dt)[0] - reference[0]) for dt in (0.4, 0.2, 0.1)]
+    order = np.polyfit(np.log([0.4, 0.2, 0.1]), np.log(errors), 1)[0]
+    assert order > 3.5, (errors, order)
+    assert _linear(0.05)[0] == pytest.approx(reference[0], abs=1e-4)
+
+
+def test_a_height_schedule_changes_the_drag_at_its_height():
+    r = _fall(DragSchedule("height", ((8000.0, 0.5), (7000.0, 0.15)), "step"))
+    k = int(np.argmin(abs(r.altitude - 7000.0)))
+    assert abs(r.altitude[k] - 7000.0) < 1e-6  # an output point on the row
+    assert r.drag_area[k + 1] == pytest.approx(0.15, rel=1e-12) and r.drag_area[k - 1] == pytest.approx(0.5)
+
+
+def test_schedules_are_read_from_text_with_units_and_refused_when_malformed():
+    schedule = parse_drag_schedule("height step: 10000ft 5ft^2, 5000ft 1.5ft^2")
+    assert schedule.by == "height" and schedule.transition == "step"
+    assert schedule.rows[0] == pytest.approx((3048.0, 5 * 0.3048**2))
+    spec = JumpSpec(drag_schedule="time: 0 0.5, 8s 0.14")
+    assert spec.to_scenario().jumper.drag_schedule.rows == ((0.0, 0.5), (8.0, 0.14))
+    for text, match in (
+        ("time 5 0.4", "is not a schedule"),
+        ("time: 5 0.4, 3 0.2", r"time\[1\] = 3 s is out of order"),
+        ("speed: 5 0.4", "is not a schedule"),
+        ("time: 5 0.4 1", "is not 'TIME_OR_HEIGHT DRAG_AREA'"),
+        ("time: 5 -0.4", r"drag area\[0\]"),
+    ):
+        with pytest.raises(ParameterError, match=match):
+            parse_drag_schedule(text)
+
+
+def test_the_fitted_schedule_reproduces_a_speed_jump_better_than_one_drag_area(tmp_path):
+    # The Byron speed jump: head-down at 105.6 m/s, then belly. Its one calibrated drag area falls
+    # at 84 m/s at most; the schedule of its fitted segments reaches the log's speeds.
+    path = tmp_path / "byron.toml"
+    assert main(["log", "fit", str(BYRON), "--out", str(path)]) == 0
+    spec = load_scenario(path).spec()
+    track = read_track(BYRON)
+    events = find_events(track)
+    logged = events.max_vertical_speed
+    scheduled = spec.simulate().summary
+    single = spec.replace(drag_schedule=None).simulate().summary
+    assert abs(scheduled.max_speed - logged) < 0.5 * abs(single.max_speed - logged)
+    assert scheduled.max_speed == pytest.approx(logged, rel=0.1)
+    assert scheduled.freefall_time == pytest.approx(events.freefall_time, abs=2.0)
