@@ -108,3 +108,16 @@ def test_the_fitted_schedule_reproduces_a_speed_jump_better_than_one_drag_area(t
     assert abs(scheduled.max_speed - logged) < 0.5 * abs(single.max_speed - logged)
     assert scheduled.max_speed == pytest.approx(logged, rel=0.1)
     assert scheduled.freefall_time == pytest.approx(events.freefall_time, abs=2.0)
+
+
+def test_stratos_falls_its_260_s_with_a_second_drag_area_below_the_peak():
+    # One calibrated drag area (0.594 m^2) ends the freefall 28 s short; with the schedule the
+    # area stays above the peak (the maximum speed unchanged) and grows below it to 0.786 m^2.
+    from skydyn.studies.validation.data import STRATOS_MAX_SPEED
+    from skydyn.studies.validation.stratos_positions import stratos_positions
+
+    positions = stratos_positions()
+    s = positions.result.summary
+    assert s.max_speed == pytest.approx(STRATOS_MAX_SPEED, rel=1e-9)
+    assert s.final_time == pytest.approx(260.0, abs=0.01)
+    assert positions.below == pytest.approx(0.786, abs=0.005) and positions.below > positions.above
