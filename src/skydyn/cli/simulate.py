@@ -123,6 +123,34 @@ def summary_json(summary: Any) -> dict[str, Any]:
     return {**{key: data[key] for key in JSON_KEYS}, **data}
 
 
+def reserve_json(result: Any) -> dict[str, Any]:
+    """The reserve's deployment and a cutaway as the summary's own keys (None where they did not
+    happen), and every deployment in order: canopy, time, altitude, speed, line stretch, position."""
+    deployments = result.deployments
+    reserve = next((d for d in deployments if d.canopy.name == "reserve"), None)
+    cutaway = next((d for d in deployments if d.canopy.releases == "main"), None)
+    return {
+        "reserve_deploy_time": None if reserve is None else reserve.time,
+        "reserve_deploy_altitude": None if reserve is None else reserve.altitude,
+        "reserve_deploy_speed": None if reserve is None else reserve.speed,
+        "cutaway_time": None if cutaway is None else cutaway.time,
+        "cutaway_altitude": None if cutaway is None else cutaway.altitude,
+        "deployments": [
+            {
+                "canopy": d.canopy.name,
+                "time": d.time,
+                "altitude": d.altitude,
+                "speed": d.speed,
+                "line_stretch_time": d.line_stretch_time,
+                "east": d.east,
+                "north": d.north,
+                "releases": d.canopy.releases,
+            }
+            for d in deployments
+        ],
+    }
+
+
 #: The files ``--out DIR`` writes.
 OUT_FILES = ("summary.txt", "summary.json", "series.csv", "jump.png")
 
@@ -141,6 +169,7 @@ def run(args: argparse.Namespace) -> int:
     data["outcome"] = outcome(result, limits)
     data["warnings"] = notes_json(notes)
     data["openings"] = [opening.to_dict() for opening in result.openings()]
+    data.update(reserve_json(result))
     given, labels = typed_options(args, args.units)
     echoed: list[tuple[str, float, str]] = []
     for name, value in given.items():
