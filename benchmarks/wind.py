@@ -78,21 +78,29 @@ def main() -> None:
         print(json.dumps(rate(args.kind)))
         return
     print(f"{N} jumps, best of {REPEAT}, {os.cpu_count()} CPUs")
+    before = [_tree_rate(args.tree)] if args.tree else []
     calm = rate("calm")
     for kind in ("calm", "wind", "gliding"):
         per_jump, steps = calm if kind == "calm" else rate(kind)
         cost = per_jump / calm[0]
-        print(
-            f"  {kind:<8} {per_jump * 1e3:8.3f} ms a jump  {steps / 1e6:6.2f} M steps/s  {cost:5.2f} x calm"
-        )
+        print(f"  {kind:<8} {per_jump * 1e3:8.3f} ms a jump {steps / 1e6:6.2f} M steps/s {cost:5.2f} x calm")
     if args.tree:
-        env = {**os.environ, "PYTHONPATH": str(Path(args.tree) / "src")}
-        code = [sys.executable, str(Path(__file__).resolve()), "--kind", "calm"]
-        before = json.loads(subprocess.run(code, env=env, capture_output=True, text=True, check=True).stdout)
+        # The earlier checkout timed before and after this one's runs; its best (the least disturbed).
+        before.append(_tree_rate(args.tree))
+        old = min(before)
         print(
-            f"  calm on {args.tree}: {before[0] * 1e3:8.3f} ms a jump, {before[1] / 1e6:6.2f} M steps/s; "
-            f"now {calm[0] / before[0]:5.2f} x that"
+            f"  calm on {args.tree}: {old[0] * 1e3:8.3f} ms a jump, {old[1] / 1e6:6.2f} M steps/s; "
+            f"now {calm[0] / old[0]:5.2f} x that"
         )
+
+
+def _tree_rate(tree: str) -> tuple[float, float]:
+    env = {**os.environ, "PYTHONPATH": str(Path(tree) / "src")}
+    code = [sys.executable, str(Path(__file__).resolve()), "--kind", "calm"]
+    per_jump, steps = json.loads(
+        subprocess.run(code, env=env, capture_output=True, text=True, check=True).stdout
+    )
+    return per_jump, steps
 
 
 if __name__ == "__main__":

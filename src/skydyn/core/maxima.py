@@ -49,11 +49,7 @@ def _copy(tracker, source, target, n):
 
 
 @jit(inline=True)
-def track(tracker, first, t, y, value, n):
-    """Add the output point (t, y) with ``value`` to the tracker (``first``: the segment's first);
-    ``n`` the state's integrated components (a vertical jump's others never change)."""
-    if first:
-        n = L.N_STATE  # every slot whole once a segment
+def _track(tracker, first, t, y, value, n):
     if first or value > tracker[T_BEST]:
         if first:
             _put(tracker, T_LOW, t, y, n)
@@ -67,6 +63,17 @@ def track(tracker, first, t, y, value, n):
         tracker[T_WAITING] = 0.0
         _put(tracker, T_HIGH, t, y, n)
     _put(tracker, T_PREVIOUS, t, y, n)
+
+
+@jit(inline=True)
+def track(tracker, first, t, y, value, n):
+    """Add the output point (t, y) with ``value`` to the tracker (``first``: the segment's first,
+    whose every slot is written whole); ``n`` the state's integrated components (a vertical jump's
+    others never change), a literal in each branch so that the copies unroll."""
+    if n == L.VERTICAL_STATE and not first:
+        _track(tracker, False, t, y, value, L.VERTICAL_STATE)
+    else:
+        _track(tracker, first, t, y, value, L.N_STATE)
 
 
 @jit()
