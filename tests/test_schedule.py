@@ -86,7 +86,7 @@ def test_schedules_are_read_from_text_with_units_and_refused_when_malformed():
     for text, match in (
         ("time 5 0.4", "is not a schedule"),
         ("time: 5 0.4, 3 0.2", r"time\[1\] = 3 s is out of order"),
-        ("speed: 5 0.4", "is not a schedule"),
+        ("pace: 5 0.4", "is not a schedule"),
         ("time: 5 0.4 1", "is not 'TIME_OR_HEIGHT DRAG_AREA'"),
         ("time: 5 -0.4", r"drag area\[0\]"),
     ):
@@ -121,3 +121,44 @@ def test_stratos_falls_its_260_s_with_a_second_drag_area_below_the_peak():
     assert s.max_speed == pytest.approx(STRATOS_MAX_SPEED, rel=1e-9)
     assert s.final_time == pytest.approx(260.0, abs=0.01)
     assert positions.below == pytest.approx(0.786, abs=0.005) and positions.below > positions.above
+
+
+def _coth_fall(v0, area, t):
+    """Speed [m/s] t [s] after falling at v0 above the terminal speed of ``area``, constant density."""
+    vt = _terminal(area)
+    return vt / np.tanh(G * t / vt + math.atanh(vt / v0))
+
+
+def test_a_speed_schedule_switches_at_its_speed_speeding_up_and_slowing_down():
+    # Speeding up: 0.5 m^2 until 40 m/s, then 0.15 m^2 (tanh from rest, then toward 84 m/s).
+    r = _fall(DragSchedule("speed", ((30.0, 0.5), (40.0, 0.15)), "step"), t_max=30.0)
+    v1, v2 = _terminal(0.5), _terminal(0.15)
+    t1 = v1 / G * math.atanh(40.0 / v1)
+    (hit,) = [e.time for e in r.events if e.name == "speed" and abs(e.state[1] - 40.0) < 1e-6]
+    assert hit == pytest.approx(t1, rel=1e-9)
+    expected = np.where(
+        r.time <= t1,
+        v1 * np.tanh(G * r.time / v1),
+        v2 * np.tanh(G * (r.time - t1) / v2 + math.atanh(40.0 / v2)),
+    )
+    np.testing.assert_allclose(r.speed, expected, rtol=1e-8)
+    # Slowing down from 60 m/s: 0.6 m^2 above 50 m/s, 0.8 m^2 below (coth toward 46.2, then 40.0 m/s).
+    jumper = dataclasses.replace(
+        Jumper.from_drag_area(MASS, 0.5),
+        drag_schedule=DragSchedule("speed", ((40.0, 0.8), (50.0, 0.6)), "step"),
+    )
+    scenario = Scenario(
+        jumper=jumper,
+        canopies=(),
+        exit_altitude=8000.0,
+        exit_speed=60.0,
+        atmosphere=ConstantDensity(RHO),
+        gravity=G,
+    )
+    r = simulate(scenario, t_max=30.0, dt=0.01)  # a steeper deceleration: a finer step
+    vt = _terminal(0.6)
+    t2 = vt / G * (math.atanh(vt / 50.0) - math.atanh(vt / 60.0))
+    (hit,) = [e.time for e in r.events if e.name == "speed"]
+    assert hit == pytest.approx(t2, rel=1e-9)
+    expected = np.where(r.time <= t2, _coth_fall(60.0, 0.6, r.time), _coth_fall(50.0, 0.8, r.time - t2))
+    np.testing.assert_allclose(r.speed, expected, rtol=1e-8)

@@ -75,7 +75,8 @@ class _Jump:
         core.deploy_due(t, self.full(y), work[11], book, work[3], work[5], m, self.hits, self.deploys)
         next_layer = core.fix_piece(y[L.ALTITUDE], m[0][L.Q_GROUND], self.breakpoints, -1, self.pieces, m)
         next_level = core.fix_flight(self.full(y), self.jf, self.ji, self.winds, m)
-        next_row, row_level = core.fix_schedule(t, y[L.ALTITUDE], self.ji, self.schedule, m[0], m[1])
+        rising = bool(self.derivative(t, y)[L.DOWNWARD_SPEED] > 0.0)
+        next_row, row_level = core.fix_schedule(t, self.full(y), rising, self.ji, self.schedule, m[0], m[1])
         next_level = max(next_level, row_level)
         mach_now = self.mach(y) if m[1][L.QI_MACH] != 0 else 0.0
         core.plan_events(next_layer, next_level, mach_now, book, work[3], work[6], m)

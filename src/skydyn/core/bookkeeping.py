@@ -49,7 +49,7 @@ def record_point(series, book, t, y, dydt, phase, m):
     h = y[L.ALTITUDE]
     mach = mach_number(y, m)
     area = canopy_area(t, qi, m[5], m[6], m[7], m[8])
-    jumper = jumper_drag_area(q, mach_table, mach) * schedule_factor(t, h, q, qi)
+    jumper = jumper_drag_area(q, mach_table, mach) * schedule_factor(t, y, q, qi)
     series[n, L.S_TIME] = t
     series[n, L.S_ALTITUDE] = h
     series[n, L.S_SPEED] = y[L.DOWNWARD_SPEED]

@@ -34,6 +34,8 @@ def event_value(kind, c, level, t, y, scratch, m):
         return trigger_value(m[5], m[6], c, t, y)
     if kind == L.EV_LAYER or kind == L.EV_LEVEL:
         return y[L.ALTITUDE] - level
+    if kind == L.EV_SPEED:
+        return y[L.DOWNWARD_SPEED] - level
     mach = mach_number(y, m)
     return mach - 1.0 if kind == L.EV_MACH1 else mach - level
 

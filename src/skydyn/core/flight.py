@@ -180,7 +180,7 @@ def flight_derivative(t, y, area, dydt, row, m):
     else:
         jumper = q[L.Q_JUMPER_DRAG_AREA]
     if qi[L.QI_SCHEDULE] != L.SCHEDULE_NONE:
-        jumper *= schedule_factor(t, h, q, qi)
+        jumper *= schedule_factor(t, y, q, qi)
     lift = 0.0
     scale = 1.0
     canopies = area if qi[L.QI_OPEN] > 0 else 0.0
@@ -229,7 +229,7 @@ def flight_relaxation_rate(y, area, t, mach, rho, m):
     """
     q, qi = m[0], m[1]
     jumper = jumper_drag_area(q, m[3], mach) if qi[L.QI_MACH] != 0 else q[L.Q_JUMPER_DRAG_AREA]
-    jumper *= max(1.0, q[L.Q_HORIZONTAL_RATIO]) * schedule_factor(t, y[L.ALTITUDE], q, qi)
+    jumper *= max(1.0, q[L.Q_HORIZONTAL_RATIO]) * schedule_factor(t, y, q, qi)
     lift = q[L.Q_JUMPER_LIFT_AREA]
     if qi[L.QI_OPEN] > 0:
         flying = 0.0

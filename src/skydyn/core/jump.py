@@ -23,7 +23,7 @@ from .jit import jit
 from .layout import N_Y, Y_NOW
 from .maxima import N_TRACKER
 from .phases import deploy_due, fix_piece, plan_events, segment_end_time
-from .rhs import mach_number
+from .rhs import derivative_at, mach_number
 from .schedule import fix_schedule
 from .segment import finish_segment, integrate_segment, segment_phase, start_segment
 
@@ -31,7 +31,7 @@ from .segment import finish_segment, integrate_segment, segment_phase, start_seg
 @jit(allocates=True)
 def new_workspace(width, n_mach):
     """Scratch arrays for jumps with up to ``width`` canopies and ``n_mach`` Mach-table rows."""
-    n_events = 5 + width + n_mach
+    n_events = 7 + width + n_mach
     return (
         np.zeros(L.N_Q),
         np.zeros(L.N_QI, np.int64),
@@ -173,7 +173,11 @@ def run_jump(
         next_layer = fix_piece(y[L.ALTITUDE], q[L.Q_GROUND], breakpoints, ji[L.JI_DENSITY_TABLE], pieces, m)
         acc[L.A_T_END] = segment_end_time(t, t_max, m)
         next_level = fix_flight(y, jf, ji, winds, m)
-        next_row, row_level = fix_schedule(t, y[L.ALTITUDE], ji, schedule, q, qi)
+        rising = True
+        if ji[L.JI_SCHEDULE] >= L.SCHEDULE_SPEED_LINEAR:  # which way the speed goes, at a row
+            derivative_at(t, y, ys, L.Y_SCRATCH, m)
+            rising = ys[L.Y_SCRATCH, L.DOWNWARD_SPEED] > 0.0
+        next_row, row_level = fix_schedule(t, y, rising, ji, schedule, q, qi)
         acc[L.A_T_END] = min(acc[L.A_T_END], max(next_row, t))
         next_level = max(next_level, row_level)
         mach_now = mach_number(y, m) if qi[L.QI_MACH] != 0 else 0.0

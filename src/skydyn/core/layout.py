@@ -177,6 +177,8 @@ SCHEDULE_TIME_LINEAR = 1
 SCHEDULE_TIME_STEP = 2
 SCHEDULE_HEIGHT_LINEAR = 3
 SCHEDULE_HEIGHT_STEP = 4
+SCHEDULE_SPEED_LINEAR = 5  # by downward speed [m/s]: its rows are crossed either way (EV_SPEED)
+SCHEDULE_SPEED_STEP = 6
 
 #: How a lifting canopy is steered (``JI_STEERING``).
 STEER_FIXED = 0  # a fixed heading
@@ -245,7 +247,9 @@ Q_BANK = 35
 Q_SCHEDULE_AT = 36  # the segment's piece of the drag schedule: its start, factor there, slope
 Q_SCHEDULE_FACTOR = 37
 Q_SCHEDULE_SLOPE = 38
-N_Q = 39
+Q_SCHEDULE_BELOW = 39  # a speed schedule's piece: the rows below and above the speed [m/s]
+Q_SCHEDULE_ABOVE = 40
+N_Q = 41
 
 QI_GRAVITY = 0
 QI_AIR = 1

@@ -298,6 +298,8 @@ def _pack_jump(scenario: Any, jf: NDArray[np.float64], ji: NDArray[np.int64], po
             ("time", "step"): L.SCHEDULE_TIME_STEP,
             ("height", "linear"): L.SCHEDULE_HEIGHT_LINEAR,
             ("height", "step"): L.SCHEDULE_HEIGHT_STEP,
+            ("speed", "linear"): L.SCHEDULE_SPEED_LINEAR,
+            ("speed", "step"): L.SCHEDULE_SPEED_STEP,
         }
         ji[L.JI_SCHEDULE] = kinds[(schedule.by, schedule.transition)]
         rows = tuple((x, area / jumper.drag_area) for x, area in schedule.rows)

@@ -185,6 +185,12 @@ def plan_events(next_layer, next_level, mach_now, book, pending, ev, m):
         n = _add_event(ev, n, L.EV_LAYER, 0, next_layer, -1, 1)
     if next_level > -np.inf and next_level > m[0][L.Q_GROUND]:
         n = _add_event(ev, n, L.EV_LEVEL, 0, next_level, -1, 1)
+    kind = m[1][L.QI_SCHEDULE]
+    if kind == L.SCHEDULE_SPEED_LINEAR or kind == L.SCHEDULE_SPEED_STEP:
+        if m[0][L.Q_SCHEDULE_BELOW] > -np.inf:
+            n = _add_event(ev, n, L.EV_SPEED, 0, m[0][L.Q_SCHEDULE_BELOW], -1, 1)
+        if m[0][L.Q_SCHEDULE_ABOVE] < np.inf:
+            n = _add_event(ev, n, L.EV_SPEED, 0, m[0][L.Q_SCHEDULE_ABOVE], 1, 1)
     if m[1][L.QI_MACH] != 0:
         for k in range(1, mach_table.shape[0] - 1):
             node = mach_table[k, 0]

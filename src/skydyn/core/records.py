@@ -123,7 +123,8 @@ EV_DEPLOY = 3
 EV_LAYER = 4
 EV_MACH_NODE = 5
 EV_LEVEL = 6  # a wind table's level or a landing pattern's leg: the right-hand side's kinks
-EVENT_NAMES = ("ground", "max_speed", "mach1", "deploy", "layer", "mach_node", "level")
+EV_SPEED = 7  # a speed schedule's row, crossed up or down
+EVENT_NAMES = ("ground", "max_speed", "mach1", "deploy", "layer", "mach_node", "level", "speed")
 
 # --- time series (series mode) --------------------------------------------------------------------
 #: Columns of a recorded output point.

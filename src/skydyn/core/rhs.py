@@ -53,7 +53,7 @@ def derivative(t, y, area, dydt, row, m):
     else:
         jumper = q[L.Q_JUMPER_DRAG_AREA]
     if qi[L.QI_SCHEDULE] != L.SCHEDULE_NONE:
-        jumper *= schedule_factor(t, h, q, qi)
+        jumper *= schedule_factor(t, y, q, qi)
     total = jumper + area if qi[L.QI_OPEN] > 0 else jumper
     g = gravity(q, qi, h)
     clamped = h
@@ -97,6 +97,6 @@ def relaxation_rate(t, y, area, mach, rho_now, m):
         return flight_relaxation_rate(y, area, t, mach, rho, m)
     jumper = jumper_drag_area(q, mach_table, mach) if qi[L.QI_MACH] != 0 else q[L.Q_JUMPER_DRAG_AREA]
     if qi[L.QI_SCHEDULE] != L.SCHEDULE_NONE:
-        jumper *= schedule_factor(t, h, q, qi)
+        jumper *= schedule_factor(t, y, q, qi)
     total = jumper + area if qi[L.QI_OPEN] > 0 else jumper
     return total * rho * abs(y[L.DOWNWARD_SPEED]) / q[L.Q_MASS]

@@ -96,6 +96,8 @@ def step_events(t_new, y_new, a_new, mach_new, ev, before, after, book, m):
             after[e] = trigger_value(m[5], m[6], ev_canopy[e], t_new, y_new)
         elif kind == L.EV_LAYER or kind == L.EV_LEVEL:
             after[e] = y_new[L.ALTITUDE] - ev_level[e]
+        elif kind == L.EV_SPEED:
+            after[e] = y_new[L.DOWNWARD_SPEED] - ev_level[e]
         else:
             after[e] = mach_new - ev_level[e]
         finite = finite and not math.isnan(after[e])

@@ -22,6 +22,8 @@ from ..checks import ParameterError, check_range
 
 __all__ = ["DragSchedule"]
 
+_ORDER = {"time": "increasing times", "height": "decreasing heights", "speed": "increasing speeds"}
+
 
 @dataclass(frozen=True)
 class DragSchedule:
@@ -29,11 +31,12 @@ class DragSchedule:
 
     Parameters
     ----------
-    by : {"time", "height"}
-        What the rows are given in: seconds after exit (increasing), or metres above the ground
-        (decreasing: the order the fall meets them).
+    by : {"time", "height", "speed"}
+        What the rows are given in: seconds after exit (increasing), metres above the ground
+        (decreasing: the order the fall meets them), or the downward speed [m/s] (increasing; a
+        position taken at a speed, met either way as the jumper speeds up or slows down).
     rows : sequence of (float, float)
-        (time [s] or height [m], drag area C_D A [m^2]), at least one row.
+        (time [s], height [m] or speed [m/s], drag area C_D A [m^2]), at least one row.
     transition : {"linear", "step"}
         Linear between rows, or each row's drag area held until the next. Default linear.
     """
@@ -43,19 +46,23 @@ class DragSchedule:
     transition: str = "linear"
 
     def __post_init__(self) -> None:
-        if self.by not in ("time", "height"):
-            raise ParameterError(f"drag schedule by = {self.by!r} is not 'time' or 'height'")
+        if self.by not in ("time", "height", "speed"):
+            raise ParameterError(f"drag schedule by = {self.by!r} is not 'time', 'height' or 'speed'")
         if self.transition not in ("linear", "step"):
             raise ParameterError(f"drag schedule transition = {self.transition!r} is not 'linear' or 'step'")
         rows = tuple((float(x), float(area)) for x, area in _pairs(self.rows))
         if not rows:
             raise ParameterError("drag schedule has no rows; give (time or height, drag area) pairs")
-        unit = "s" if self.by == "time" else "m"
+        unit = {"time": "s", "height": "m", "speed": "m/s"}[self.by]
         for k, (x, area) in enumerate(rows):
             check_range(f"drag schedule {self.by}[{k}]", x, 0.0, 1e5, unit)
             check_range(f"drag schedule drag area[{k}]", area, 0.0, 50.0, "m^2", low_open=True)
-            if k and not (x > rows[k - 1][0] if self.by == "time" else x < rows[k - 1][0]):
-                order = "increasing times" if self.by == "time" else "decreasing heights"
+            if k and not (x < rows[k - 1][0] if self.by == "height" else x > rows[k - 1][0]):
+                order = {
+                    "time": "increasing times",
+                    "height": "decreasing heights",
+                    "speed": "increasing speeds",
+                }[self.by]
                 raise ParameterError(
                     f"drag schedule {self.by}[{k}] = {x:g} {unit} is out of order; give {order}"
                 )
@@ -64,7 +71,7 @@ class DragSchedule:
     def drag_area(self, at: float) -> float:
         """The drag area [m^2] at ``at`` (a time [s] or a height [m], as the schedule is given)."""
         rows = self.rows
-        sign = 1.0 if self.by == "time" else -1.0
+        sign = -1.0 if self.by == "height" else 1.0
         if sign * at <= sign * rows[0][0]:
             return rows[0][1]
         for (x0, a0), (x1, a1) in itertools.pairwise(rows):

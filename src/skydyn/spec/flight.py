@@ -202,7 +202,7 @@ def parse_drag_schedule(text: str) -> DragSchedule:
 
     head, _, body = str(text).partition(":")
     words = head.split()
-    if not body.strip() or not words or words[0] not in ("time", "height") or len(words) > 2:
+    if not body.strip() or not words or words[0] not in ("time", "height", "speed") or len(words) > 2:
         raise ParameterError(
             f"drag_schedule = {text!r} is not a schedule; give 'time: 0 0.5, 8 0.14, ...' or "
             "'height step: 3000ft 0.5, 1500ft 0.14' (rows of a time or height and a drag area)"
@@ -215,7 +215,8 @@ def parse_drag_schedule(text: str) -> DragSchedule:
             raise ParameterError(
                 f"drag_schedule row {k} = {entry.strip()!r} is not 'TIME_OR_HEIGHT DRAG_AREA'"
             )
-        x = parse_quantity(f"drag_schedule {by}[{k}]", parts[0], "time" if by == "time" else "length")
+        dimension = {"time": "time", "height": "length", "speed": "speed"}[by]
+        x = parse_quantity(f"drag_schedule {by}[{k}]", parts[0], dimension)
         area = parse_quantity(f"drag_schedule drag area[{k}]", parts[1], "area")
         rows.append((x, area))
     return DragSchedule(by, tuple(rows), transition)

@@ -130,8 +130,8 @@ class FlightFields:
             "drag_schedule",
             None,
             "the freefall drag area as the body changes position: 'time: 0 0.5, 8 0.14, 40 0.14, "
-            "45 0.5' (seconds after exit, m^2) or 'height step: 3000ft 0.5, ...'; linear between "
-            "rows unless 'step'",
+            "45 0.5' (seconds after exit, m^2), 'height step: 3000ft 0.5, ...' or 'speed: 40 0.5, "
+            "50 0.15' (downward speed); linear between rows unless 'step'",
         ),
     )
     # A ram-air main
