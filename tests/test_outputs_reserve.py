@@ -29,3 +29,13 @@ def test_without_a_reserve_its_keys_are_null(capsys):
     data = _json(capsys, "--preset", "fun-jump")
     assert data["reserve_deploy_time"] is None and data["cutaway_time"] is None
     assert [d["canopy"] for d in data["deployments"]] == ["main"]
+
+
+def test_horizontal_inputs_of_a_vertical_jump_are_refused(capsys):
+    # Without wind, aircraft speed or lift the jump moves only vertically: a drag ratio to the
+    # horizontal relative wind, or a jump-run heading, would change nothing.
+    for argv in (["--horizontal-drag-ratio", "2"], ["--jump-run", "270"]):
+        assert main(["simulate", *argv]) == 2
+        err = capsys.readouterr().err
+        assert err.count("\n") == 1 and "has no effect" in err and "moves only vertically" in err
+    assert main(["simulate", "--horizontal-drag-ratio", "2", "--exit-speed", "80kt", "--json"]) == 0

@@ -144,6 +144,20 @@ _UNUSED: tuple[tuple[tuple[str, ...], Any, str, str], ...] = (
         "with {cause}: the pattern's legs are flown for steering = 'pattern' only",
     ),
     (
+        ("horizontal_drag_ratio", "jump_run"),
+        lambda s: (
+            s.aircraft_speed == 0.0
+            and s.wind_speed in (None, 0.0)
+            and s.wind_table is None
+            and s.winds_aloft is None
+            and s.canopy_kind != "ram-air"
+            and s.jumper_lift_coefficient == 0.0
+        ),
+        "aircraft_speed",
+        "with {cause}: the jump moves only vertically (no wind, no aircraft speed, no lift); give "
+        "--aircraft-speed or a wind",
+    ),
+    (
         ("wind_scale", "wind_veer"),
         lambda s: s.wind_speed is None and s.wind_table is None and s.winds_aloft is None,
         "wind_speed",
