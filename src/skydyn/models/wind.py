@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 from ..checks import ParameterError, check_range
 
-__all__ = ["CALM", "WindProfile", "wind_components", "wind_report"]
+__all__ = ["CALM", "WindProfile", "into_mean_wind", "mean_wind", "wind_components", "wind_report"]
 
 #: The fastest wind accepted [m/s]: above the strongest jet streams recorded (~130 m/s, 250 kt).
 MAX_WIND_SPEED = 150.0
@@ -150,6 +150,24 @@ class WindProfile:
     def shifted(self, height: float) -> WindProfile:
         """The same profile with every level raised by ``height`` [m] (heights above ground → MSL)."""
         return WindProfile(tuple(z + height for z in self.altitudes), self.east, self.north, self.source)
+
+
+def mean_wind(wind: WindProfile, top: float, bottom: float, samples: int = 64) -> tuple[float, float]:
+    """The mean wind (east, north) [m/s] between two altitudes [m MSL], averaged over height."""
+    if top <= bottom:
+        return wind.at(top)
+    step = (top - bottom) / samples
+    points = [wind.at(bottom + (k + 0.5) * step) for k in range(samples)]
+    return sum(e for e, _ in points) / samples, sum(n for _, n in points) / samples
+
+
+def into_mean_wind(wind: WindProfile, top: float, bottom: float) -> float:
+    """The heading into the mean wind between two altitudes [deg true, m MSL]; 0 in calm air.
+
+    The default jump run: an aircraft flying into the upper winds.
+    """
+    speed, direction = wind_report(*mean_wind(wind, top, bottom))
+    return round(direction, 9) % 360.0 if speed > 0.0 else 0.0
 
 
 #: No wind at all.

@@ -19,7 +19,7 @@ from ..models.bodies import Canopy, Jumper
 from ..models.flight import Aircraft, Steering
 from ..models.polar import SPORT_RAM_AIR
 from ..models.schedule import DragSchedule
-from ..models.wind import CALM, MAX_WIND_SPEED, WindProfile, wind_report
+from ..models.wind import CALM, MAX_WIND_SPEED, WindProfile, into_mean_wind
 
 if TYPE_CHECKING:
     from .jump import JumpSpec
@@ -29,13 +29,9 @@ __all__ = [
     "forecast_temperature_offset",
     "horizontal",
     "main_canopy",
-    "mean_wind",
     "parse_drag_schedule",
     "wind_profile",
 ]
-
-#: The heights [m] between exit and opening the mean wind of the jump run is averaged over: this many.
-_MEAN_SAMPLES = 64
 
 
 def wind_profile(spec: JumpSpec) -> WindProfile:
@@ -143,22 +139,12 @@ def forecast_temperature_offset(spec: JumpSpec) -> float | None:
     return float(offset[0])
 
 
-def mean_wind(wind: WindProfile, top: float, bottom: float) -> tuple[float, float]:
-    """The mean wind (east, north) [m/s] between two altitudes [m], averaged over height."""
-    if top <= bottom:
-        return wind.at(top)
-    step = (top - bottom) / _MEAN_SAMPLES
-    samples = [wind.at(bottom + (k + 0.5) * step) for k in range(_MEAN_SAMPLES)]
-    return (sum(e for e, _ in samples) / _MEAN_SAMPLES, sum(n for _, n in samples) / _MEAN_SAMPLES)
-
-
 def jump_run_heading(spec: JumpSpec, wind: WindProfile) -> float:
     """The jump run: as given, else into the mean wind between exit and the main's opening [deg]."""
     if spec.jump_run is not None:
         return check_range("jump_run", spec.jump_run, 0.0, 360.0, "deg")
     opening = spec._msl(spec.deploy_altitude) if spec.canopy else spec.ground_altitude
-    speed, direction = wind_report(*mean_wind(wind, spec._msl(spec.exit_altitude), opening))
-    return round(direction, 9) % 360.0 if speed > 0.0 else 0.0
+    return into_mean_wind(wind, spec._msl(spec.exit_altitude), opening)
 
 
 def horizontal(spec: JumpSpec) -> dict[str, Any]:

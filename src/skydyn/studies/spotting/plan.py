@@ -29,8 +29,7 @@ from dataclasses import dataclass
 from ...checks import ParameterError, check_range
 from ...constants import FOOT
 from ...models.atmosphere import Atmosphere, get_atmosphere
-from ...models.wind import WindProfile, wind_report
-from ...spec.flight import mean_wind
+from ...models.wind import WindProfile, into_mean_wind
 from .flights import KindFlight, aircraft_on_track, fly_kinds, line_window, unit
 from .groups import Group
 from .results import GroupSpot, SpotPlan, SpotWarning
@@ -48,8 +47,7 @@ __all__ = ["GroupSpot", "SpotPlan", "SpotWarning", "plan_spot"]
 
 def default_jump_run(wind: WindProfile, top: float, bottom: float) -> float:
     """Into the mean wind between ``top`` and ``bottom`` [m MSL] (the upper winds) [deg]; 0 if calm."""
-    speed, direction = wind_report(*mean_wind(wind, top, bottom))
-    return round(direction, 9) % 360.0 if speed > 0.0 else 0.0
+    return into_mean_wind(wind, top, bottom)
 
 
 def plan_spot(
