@@ -73,9 +73,13 @@ def test_transonic_drag_rise_slows_the_jumper():
 
 def test_rk4_stays_fourth_order_through_mach_table_kinks():
     scenario = Scenario(jumper=Jumper(117.9, HUMAN_FREEFALL, 1.0), canopies=(), exit_altitude=38969.4)
+    # The order from RK4's own sequence: y(dt) - y(dt/2) = (1 - 2^-4) C dt^4 + O(dt^5). A DOP853
+    # reference is no yardstick below dt = 0.1 s: at rtol 1e-13 it is itself 5e-9 m/s off the
+    # limit the RK4 sequence converges to, by an amount that depends on the machine's libm.
+    steps = [0.8, 0.4, 0.2, 0.1, 0.05]
+    speeds = [simulate(scenario, dt=dt, t_max=70.0).speed[-1] for dt in steps]
+    differences = np.abs(np.diff(speeds))
+    slope = np.polyfit(np.log(steps[:-1]), np.log(differences), 1)[0]
+    assert slope == pytest.approx(4.0, abs=0.1)
     reference = simulate(scenario, method="dop853", rtol=1e-13, atol=1e-12, t_max=70.0)
-    # Large steps: at dt = 0.05 s the error (5e-11 m/s) already meets the reference's own.
-    steps = [0.8, 0.4, 0.2, 0.1]
-    errors = [abs(simulate(scenario, dt=dt, t_max=70.0).speed[-1] - reference.speed[-1]) for dt in steps]
-    slope = np.polyfit(np.log(steps), np.log(errors), 1)[0]
-    assert slope == pytest.approx(4.0, abs=0.15)
+    assert speeds[-1] == pytest.approx(reference.speed[-1], rel=1e-10)

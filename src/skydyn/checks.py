@@ -34,20 +34,26 @@ def check_range(
     low_open, high_open : bool
         Whether the bounds themselves are excluded.
     """
-    left = "(" if low_open else "["
-    right = ")" if high_open else "]"
-    span = f"{left}{shown_float(low)}, {shown_float(high)}{right} {unit}".rstrip()
     try:
         number = float(value)  # type: ignore[arg-type]
     except (TypeError, ValueError):
+        span = _span(low, high, unit, low_open, high_open)
         raise ParameterError(f"{field} = {value!r} is not a number; valid range {span}") from None
     below = number <= low if low_open else number < low
     above = number >= high if high_open else number > high
     if math.isnan(number) or math.isinf(number) or below or above:
+        span = _span(low, high, unit, low_open, high_open)
         raise ParameterError(
             f"{field} = {number:g} {unit} is outside the valid range {span}".replace("  ", " ")
         )
     return number
+
+
+def _span(low: float, high: float, unit: str, low_open: bool, high_open: bool) -> str:
+    """A valid range as a message prints it: ``[0, 5] m``, ``(0, inf) kg``."""
+    left = "(" if low_open else "["
+    right = ")" if high_open else "]"
+    return f"{left}{shown_float(low)}, {shown_float(high)}{right} {unit}".rstrip()
 
 
 def shown_float(value: float, digits: int = 10) -> str:

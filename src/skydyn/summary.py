@@ -162,7 +162,8 @@ def summary_from_row(row: Any, code: int) -> Summary:
     """The Summary of a core output row or a summary-table row (None where NaN is optional)."""
     values: dict[str, Any] = {}
     table_row = isinstance(row, np.void)
+    numbers = None if table_row else row.tolist()  # Python floats, one conversion for the row
     for name, field in SUMMARY_FIELDS.items():
-        value = float(row[name] if table_row else row[_COLUMN[name]])
+        value = float(row[name]) if numbers is None else numbers[_COLUMN[name]]
         values[name] = None if field.optional and math.isnan(value) else value
     return Summary(status=L.STATUS_NAMES[code], **values)

@@ -78,8 +78,63 @@ def cached_row(q, qi, rows, x):
 
 
 @jit(inline=True)
+def layer_density(q, rows, r, x):
+    """Air density [kg/m^3] by row r of a layer table at its coordinate x: T linear in x, p by the
+    row's power law and/or exponential (Q_OFFSET added to T for the density)."""
+    temperature = rows[r, 1] + rows[r, 2] * (x - rows[r, 0])
+    # x**0 == 1 and exp(0) == 1 exactly, so skipping them leaves every bit as it was.
+    pressure = rows[r, 3]
+    if rows[r, 5] != 0.0:
+        pressure = pressure * (temperature / rows[r, 4]) ** rows[r, 5]
+    if rows[r, 6] != 0.0 or rows[r, 7] != 0.0:
+        pressure = pressure * math.exp(rows[r, 6] - rows[r, 7] * x)
+    return pressure / (q[L.Q_GAS] * (temperature + q[L.Q_OFFSET]))
+
+
+@jit(inline=True)
+def layer_sound(q, rows, r, x):
+    """Speed of sound [m/s] by row r of a layer table at its coordinate x."""
+    temperature = rows[r, 1] + rows[r, 2] * (x - rows[r, 0]) + q[L.Q_OFFSET]
+    return math.sqrt(q[L.Q_SOUND_FACTOR] * temperature)
+
+
+@jit()
+def fix_fast_range(q, qi):
+    """Fix the geometric altitudes where the segment's cached row applies with no check at all.
+
+    Within [Q_FAST_LOW, Q_FAST_HIGH] a layer table's altitude is inside the model's range (no
+    clamping, no NaN), inside the segment's piece and inside the cached row's interval, so
+    :func:`density` and :func:`speed_of_sound` go straight to the row's formula: the numbers they
+    would reach through every check, with a dozen fewer branches a call. A geopotential table's
+    interval is mapped back to geometric altitude and narrowed by far more than the mapping's
+    rounding (1e-12 relative, 1 nm), so that every altitude inside maps into the row.
+    """
+    kind = qi[L.QI_AIR]
+    low = max(q[L.Q_LOWER], q[L.Q_AIR_MIN])
+    high = min(q[L.Q_TOP], q[L.Q_AIR_MAX])
+    if not is_layered(kind):
+        low, high = np.inf, -np.inf
+    elif kind == L.AIR_LAYERED:
+        low = max(low, q[L.Q_ROW_LOW])
+        high = min(high, np.nextafter(q[L.Q_ROW_HIGH], -np.inf))
+    else:
+        radius = US1976_EARTH_RADIUS
+        row_low, row_high = q[L.Q_ROW_LOW], q[L.Q_ROW_HIGH]
+        if row_low > -np.inf:
+            z = radius * row_low / (radius - row_low)
+            low = max(low, z + abs(z) * 1e-12 + 1e-9)
+        if row_high < np.inf:
+            z = radius * row_high / (radius - row_high)
+            high = min(high, z - abs(z) * 1e-12 - 1e-9)
+    q[L.Q_FAST_LOW] = low
+    q[L.Q_FAST_HIGH] = high
+
+
+@jit(inline=True)
 def density(q, qi, rows, z):
     """Air density [kg/m^3] at geometric altitude z [m]; NaN above the model's range."""
+    if q[L.Q_FAST_LOW] <= z <= q[L.Q_FAST_HIGH]:
+        return layer_density(q, rows, qi[L.QI_ROW], layer_coordinate(qi[L.QI_AIR], z))
     if z < q[L.Q_AIR_MIN]:
         z = q[L.Q_AIR_MIN]
     if not (q[L.Q_AIR_MIN] <= z <= q[L.Q_AIR_MAX]):
@@ -91,15 +146,7 @@ def density(q, qi, rows, z):
         return python_density(z)
     if is_layered(kind):
         x = layer_coordinate(kind, z)
-        r = cached_row(q, qi, rows, x)
-        temperature = rows[r, 1] + rows[r, 2] * (x - rows[r, 0])
-        # x**0 == 1 and exp(0) == 1 exactly, so skipping them leaves every bit as it was.
-        pressure = rows[r, 3]
-        if rows[r, 5] != 0.0:
-            pressure = pressure * (temperature / rows[r, 4]) ** rows[r, 5]
-        if rows[r, 6] != 0.0 or rows[r, 7] != 0.0:
-            pressure = pressure * math.exp(rows[r, 6] - rows[r, 7] * x)
-        return pressure / (q[L.Q_GAS] * (temperature + q[L.Q_OFFSET]))
+        return layer_density(q, rows, cached_row(q, qi, rows, x), x)
     i = cached_row(q, qi, rows, z)
     weight = (z - rows[i, 0]) / (rows[i + 1, 0] - rows[i, 0])
     pressure = math.exp(rows[i, 1] + weight * (rows[i + 1, 1] - rows[i, 1]))
@@ -112,6 +159,8 @@ def density(q, qi, rows, z):
 @jit(inline=True)
 def speed_of_sound(q, qi, rows, z):
     """Speed of sound sqrt(gamma R T) [m/s] at geometric altitude z [m]; NaN above the range."""
+    if q[L.Q_FAST_LOW] <= z <= q[L.Q_FAST_HIGH]:
+        return layer_sound(q, rows, qi[L.QI_ROW], layer_coordinate(qi[L.QI_AIR], z))
     kind = qi[L.QI_AIR]
     if kind == L.AIR_CONSTANT:
         return math.sqrt(q[L.Q_SOUND_FACTOR] * CONSTANT_AIR_TEMPERATURE)
@@ -123,9 +172,7 @@ def speed_of_sound(q, qi, rows, z):
         return python_sound(z)
     if is_layered(kind):
         x = layer_coordinate(kind, z)
-        r = cached_row(q, qi, rows, x)
-        temperature = rows[r, 1] + rows[r, 2] * (x - rows[r, 0]) + q[L.Q_OFFSET]
-        return math.sqrt(q[L.Q_SOUND_FACTOR] * temperature)
+        return layer_sound(q, rows, cached_row(q, qi, rows, x), x)
     # A tabulated profile's temperature, as the model interpolates it.
     i = cached_row(q, qi, rows, z)
     weight = (z - rows[i, 0]) / (rows[i + 1, 0] - rows[i, 0])

@@ -164,7 +164,8 @@ def flight_derivative(t, y, area, dydt, row, m):
     """Write dy/dt of the full state at (t, y) into ``dydt[row]``; (density, Mach number).
 
     ``area`` is the open canopies' drag area at t [m^2]; the segment's wind, heading command and
-    atmosphere piece are in the workspace (``Q_*``).
+    atmosphere piece are in the workspace (``Q_*``). Inlined in the stepping loop only; the rare
+    paths call :func:`flight_derivative_call`.
     """
     q, qi, rows, mach_table, cells = m[0], m[1], m[2], m[3], m[4]
     h = y[L.ALTITUDE]
@@ -218,6 +219,16 @@ def flight_derivative(t, y, area, dydt, row, m):
     dydt[row, L.EAST_SPEED] = east
     dydt[row, L.NORTH_SPEED] = north
     return rho, mach
+
+
+@jit()
+def flight_derivative_call(t, y, area, dydt, row, m):
+    """:func:`flight_derivative` as a call of its own, for the paths taken rarely (event location,
+    dense output, a segment's start). Inlined in each of them as in the stepping loop, it made
+    the core's compilation 3.7 times longer (102 s before horizontal motion existed, 377 s with
+    five inlined copies, 215 s with one, on a 2-core machine) and the calm jump's loop slower.
+    """
+    return flight_derivative(t, y, area, dydt, row, m)
 
 
 @jit()

@@ -121,6 +121,10 @@ def compile_core() -> None:
         _DONE.append(True)
 
 
+#: The core's modules that only Python runs (packing, running, the interpreted core, the cells'
+#: fit): an edit to them leaves the compiled cache valid, unless they come to hold a core function.
+PYTHON_SIDE = frozenset({"__init__.py", "cells.py", "interpreted.py", "pack.py", "run.py"})
+
 #: The file in the core's ``__pycache__`` that names the sources its compiled cache was built from.
 _STAMP = "skydyn-core-sources.sha256"
 
@@ -135,7 +139,10 @@ def _refresh_cache(numba_version: str, folder: Path = Path(__file__).parent) -> 
     """
     digest = hashlib.sha256(numba_version.encode())
     for source in sorted(folder.glob("*.py")):
-        digest.update(source.name.encode() + b"\0" + source.read_bytes())
+        text = source.read_bytes()
+        if source.name in PYTHON_SIDE and b"@jit(" not in text:
+            continue
+        digest.update(source.name.encode() + b"\0" + text)
     stamp = folder / "__pycache__" / _STAMP
     try:
         if stamp.read_text(encoding="ascii").strip() == digest.hexdigest():

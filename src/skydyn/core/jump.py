@@ -90,6 +90,8 @@ def start_jump(jf, ji, air_f, air_i, work):
     q[L.Q_TOP] = np.inf
     q[L.Q_ROW_LOW] = np.inf  # no row cached yet: an empty interval
     q[L.Q_ROW_HIGH] = -np.inf
+    q[L.Q_FAST_LOW] = np.inf  # and no layer formula to take directly
+    q[L.Q_FAST_HIGH] = -np.inf
     qi[L.QI_GRAVITY] = ji[L.JI_GRAVITY]
     qi[L.QI_AIR] = air_i[L.AI_KIND]
     qi[L.QI_MACH] = 1 if ji[L.JI_MACH_COUNT] > 0 else 0

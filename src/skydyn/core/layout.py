@@ -249,7 +249,9 @@ Q_SCHEDULE_FACTOR = 37
 Q_SCHEDULE_SLOPE = 38
 Q_SCHEDULE_BELOW = 39  # a speed schedule's piece: the rows below and above the speed [m/s]
 Q_SCHEDULE_ABOVE = 40
-N_Q = 41
+Q_FAST_LOW = 41  # geometric altitudes [low, high] where the cached row's layer formula applies as is
+Q_FAST_HIGH = 42
+N_Q = 43
 
 QI_GRAVITY = 0
 QI_AIR = 1

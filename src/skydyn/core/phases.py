@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import layout as L
-from .air import layer_coordinate, row_interval
+from .air import fix_fast_range, layer_coordinate, row_interval
 from .drag import next_stage_end, start_stages
 from .jit import jit
 from .triggers import trigger_value
@@ -143,6 +143,7 @@ def fix_piece(h, ground, breakpoints, density_table, pieces, m):
         x = clamped if kind != L.AIR_GEOPOTENTIAL else layer_coordinate(kind, clamped)
         row, q[L.Q_ROW_LOW], q[L.Q_ROW_HIGH] = row_interval(kind, rows, x)
         qi[L.QI_ROW] = row
+        fix_fast_range(q, qi)
     qi[L.QI_FIRST_CELL] = -1
     if density_table >= 0:
         # The piece's index is the number of breakpoints below it, as for ``lower``.

@@ -24,7 +24,7 @@ from __future__ import annotations
 from . import layout as L
 from .air import density, piece_density, speed_of_sound
 from .drag import canopy_area, jumper_drag_area
-from .flight import airspeed, flight_derivative, flight_relaxation_rate
+from .flight import airspeed, flight_derivative, flight_derivative_call, flight_relaxation_rate
 from .gravity import gravity
 from .jit import jit
 from .schedule import schedule_factor
@@ -33,17 +33,13 @@ RK4_STABILITY_LIMIT = L.RK4_STABILITY_LIMIT
 
 
 @jit(inline=True)
-def derivative(t, y, area, dydt, row, m):
-    """Write dy/dt at (t, y) into ``dydt[row]``, given the canopies' drag area [m^2] at t.
+def vertical_derivative(t, y, area, dydt, row, m):
+    """Write dy/dt of the vertical state (h, v) at t into ``dydt[row]``; (density, Mach number).
 
     The density is the segment's smooth piece's (the altitude clamped to [lower, top]); the
-    Mach number is computed only for a jumper whose drag depends on it (0 otherwise). Returns
-    (density [kg/m^3], Mach number), which the caller reuses. A jump with horizontal motion
-    has the full state's right-hand side (:func:`skydyn.core.flight.flight_derivative`).
+    Mach number is computed only for a jumper whose drag depends on it (0 otherwise).
     """
     q, qi, rows, mach_table, cells = m[0], m[1], m[2], m[3], m[4]
-    if qi[L.QI_STATE] != L.VERTICAL_STATE:
-        return flight_derivative(t, y, area, dydt, row, m)
     h = y[L.ALTITUDE]
     v = y[L.DOWNWARD_SPEED]
     mach = 0.0
@@ -67,11 +63,33 @@ def derivative(t, y, area, dydt, row, m):
     return rho, mach
 
 
+@jit(inline=True)
+def derivative(t, y, area, dydt, row, m):
+    """Write dy/dt at (t, y) into ``dydt[row]``, given the canopies' drag area [m^2] at t.
+
+    Returns (density [kg/m^3], Mach number), which the caller reuses. A jump with horizontal
+    motion has the full state's right-hand side (:func:`skydyn.core.flight.flight_derivative`).
+    Everything is inlined: this is the stepping loop's form.
+    """
+    if m[1][L.QI_STATE] != L.VERTICAL_STATE:
+        return flight_derivative(t, y, area, dydt, row, m)
+    return vertical_derivative(t, y, area, dydt, row, m)
+
+
+@jit(inline=True)
+def rare_derivative(t, y, area, dydt, row, m):
+    """:func:`derivative` for the paths taken rarely: the same numbers, the full state's right-hand
+    side called rather than inlined (one compiled copy of it serves them all)."""
+    if m[1][L.QI_STATE] != L.VERTICAL_STATE:
+        return flight_derivative_call(t, y, area, dydt, row, m)
+    return vertical_derivative(t, y, area, dydt, row, m)
+
+
 @jit()
 def derivative_at(t, y, dydt, row, m):
     """:func:`derivative` with the canopies' drag area evaluated at t; for the paths taken rarely."""
     area = canopy_area(t, m[1], m[5], m[6], m[7], m[8])
-    return derivative(t, y, area, dydt, row, m)
+    return rare_derivative(t, y, area, dydt, row, m)
 
 
 @jit(inline=True)

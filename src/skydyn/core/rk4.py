@@ -16,7 +16,7 @@ from __future__ import annotations
 from . import layout as L
 from .drag import canopy_area, canopy_area_at
 from .jit import jit
-from .rhs import derivative, derivative_at
+from .rhs import derivative, derivative_at, rare_derivative
 
 
 @jit(inline=True)
@@ -94,14 +94,14 @@ def rk4_step(t, y, dt, y_new, scratch, m):
     stage = scratch[4]
     for i in range(n):
         stage[i] = y[i] + half * scratch[0, i]
-    derivative(t_half, stage, area_half, scratch, 1, m)
+    rare_derivative(t_half, stage, area_half, scratch, 1, m)
     for i in range(n):
         stage[i] = y[i] + half * scratch[1, i]
-    derivative(t_half, stage, area_half, scratch, 2, m)
+    rare_derivative(t_half, stage, area_half, scratch, 2, m)
     for i in range(n):
         stage[i] = y[i] + dt * scratch[2, i]
     area_end = canopy_area_at(t + dt, qi, canopy_f, canopy_i, opened, stretch)
-    derivative(t + dt, stage, area_end, scratch, 3, m)
+    rare_derivative(t + dt, stage, area_end, scratch, 3, m)
     sixth = dt / 6.0
     for i in range(n):
         y_new[i] = y[i] + sixth * (scratch[0, i] + 2.0 * scratch[1, i] + 2.0 * scratch[2, i] + scratch[3, i])

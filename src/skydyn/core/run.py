@@ -202,22 +202,22 @@ def run_summaries(
     """
     failures: dict[int, str] = {}
     n = len(scenarios)
+    fast = [i for i, s in enumerate(scenarios) if compilable(s)]
+    if fast and len(fast) == n:  # the usual case: one compiled batch, nothing to merge
+        batch = compile_scenarios(scenarios, dt, t_max, density)
+        out = np.empty((n, L.N_OUT))
+        status = np.empty(n, dtype=np.int64)
+        _announce(_compiled().simulate_jumps)(*batch.arrays(), out, status)
+        return out, status, failures
     out = np.full((n, L.N_OUT), np.nan)
     status = np.full(n, L.STATUS_NOT_RUN, dtype=np.int64)
     dts = np.broadcast_to(np.asarray(dt, dtype=float), (n,))
     t_maxes = np.broadcast_to(np.asarray(t_max, dtype=float), (n,))
-    fast = [i for i, s in enumerate(scenarios) if compilable(s)]
     if fast:
-        every = len(fast) == n
-        chosen = scenarios if every else [scenarios[i] for i in fast]
-        batch = compile_scenarios(
-            chosen, dts if every else dts[fast], t_maxes if every else t_maxes[fast], density
-        )
+        batch = compile_scenarios([scenarios[i] for i in fast], dts[fast], t_maxes[fast], density)
         fast_out = np.empty((len(fast), L.N_OUT))
         fast_status = np.empty(len(fast), dtype=np.int64)
         _announce(_compiled().simulate_jumps)(*batch.arrays(), fast_out, fast_status)
-        if every:
-            return fast_out, fast_status, failures
         out[fast], status[fast] = fast_out, fast_status
     for i in sorted(set(range(n)) - set(fast)):
         batch = compile_scenarios([scenarios[i]], dts[i : i + 1], t_maxes[i : i + 1], density)

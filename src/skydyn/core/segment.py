@@ -222,6 +222,7 @@ def integrate_segment(
     y, y_new, k = ys[Y_NOW], ys[Y_NEW], ys[Y_K : Y_K + 5]
     has_mach = qi[L.QI_MACH] != 0
     with_canopy = qi[L.QI_OPEN] > 0
+    timed_drag = qi[L.QI_SCHEDULE] != L.SCHEDULE_NONE  # the jumper's drag changes along the step
     record = book[L.B_RECORD] != 0
     t = acc[L.A_T]
     t_end = acc[L.A_T_END]
@@ -242,9 +243,14 @@ def integrate_segment(
             return
         step = dt if t + dt * (1.0 + 1e-9) < t_end else t_end - t
         area_end = canopy_area(t + step, qi, m[5], m[6], m[7], m[8])
-        rate_start = relaxation_rate(t, y, area, mach, rho, m)
-        rate_end = relaxation_rate(t + step, y, area_end, mach, rho, m)
-        rate = rate_end if rate_end > rate_start else rate_start
+        if timed_drag:
+            rate_start = relaxation_rate(t, y, area, mach, rho, m)
+            rate_end = relaxation_rate(t + step, y, area_end, mach, rho, m)
+            rate = rate_end if rate_end > rate_start else rate_start
+        else:
+            # The rate grows with the drag area and depends on t through nothing else: the larger
+            # area's rate is the larger of the two ends' (to the bit: each operation is monotone).
+            rate = relaxation_rate(t, y, area_end if area_end > area else area, mach, rho, m)
         if rate * step > RK4_STABILITY_LIMIT:
             fail(acc, book, L.STATUS_UNSTABLE, t, rate, np.nan)
             return

@@ -163,16 +163,32 @@ def _blocks_per_task(n_blocks: int, workers: int | None, client: Any, chunk_size
 
 
 def _gathered(
-    parts: Sequence[tuple[dict[str, NDArray[Any]], NDArray[np.void]]], names: Sequence[str]
+    parts: list[tuple[dict[str, NDArray[Any]], NDArray[np.void]]], names: Sequence[str]
 ) -> tuple[dict[str, NDArray[Any]], NDArray[Any]]:
-    """The samples' columns from the units of work (index, inputs, summary numbers), and status codes."""
-    # Column by column from the parts (never a second copy of the whole table).
-    columns: dict[str, NDArray[Any]] = {"sample": np.concatenate([part[0]["sample"] for part in parts])}
-    for name in names:
-        columns[INPUT + name] = np.concatenate([part[0][name] for part in parts])
-    for name in SUMMARY_UNITS:
-        columns[name] = np.concatenate([part[1][name] for part in parts])
-    return columns, np.concatenate([part[1]["status"] for part in parts])
+    """The samples' columns from the units of work (index, inputs, summary numbers), and status codes.
+
+    ``parts`` is emptied as it is read: each part is freed once its rows are copied, so the study
+    never holds its samples twice (a whole second copy was about 240 bytes a sample).
+    """
+    total = sum(len(part[1]) for part in parts)
+    first_inputs, first_table = parts[0]
+    sources = {"sample": ("input", "sample"), **{INPUT + name: ("input", name) for name in names}}
+    sources.update({name: ("table", name) for name in SUMMARY_UNITS})
+    sources["status"] = ("table", "status")
+    columns = {
+        key: np.empty(total, dtype=(first_inputs if where == "input" else first_table)[name].dtype)
+        for key, (where, name) in sources.items()
+    }
+    at = 0
+    parts.reverse()  # popped from the end, in order
+    while parts:
+        inputs, table = parts.pop()
+        size = len(table)
+        for key, (where, name) in sources.items():
+            columns[key][at : at + size] = (inputs if where == "input" else table)[name]
+        at += size
+        del inputs, table
+    return columns, columns.pop("status")
 
 
 def run_montecarlo(
