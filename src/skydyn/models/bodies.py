@@ -9,7 +9,7 @@ from ..checks import ParameterError, check_range
 from ..constants import STANDARD_GRAVITY
 from .aerodynamics import MachTable
 from .inflation import ExponentialInflation, InflationLaw
-from .polar import GlidePolar
+from .polar import Polar
 from .schedule import DragSchedule
 from .triggers import AltitudeTrigger, Trigger
 
@@ -82,12 +82,13 @@ class Jumper:
 
     @classmethod
     def flying(
-        cls, mass: float, area: float, polar: GlidePolar, lift_coefficient: float, **options: object
+        cls, mass: float, area: float, polar: Polar, lift_coefficient: float, **options: object
     ) -> Jumper:
         """A jumper with lift (a wingsuit, a tracking suit) flown at ``lift_coefficient`` on ``polar``.
 
         ``mass`` [kg], ``area`` the polar's reference area [m^2]; the drag coefficient is the
-        polar's at the trim lift coefficient.
+        polar's at the trim lift coefficient (a :class:`~skydyn.models.polar.GlidePolar` or a
+        :class:`~skydyn.models.polar.TabulatedPolar`).
         """
         drag = polar.drag(lift_coefficient)
         return cls(mass=mass, drag_coefficient=drag, area=area, lift_coefficient=lift_coefficient, **options)  # type: ignore[arg-type]
@@ -249,13 +250,14 @@ class Canopy:
     def ram_air(
         cls,
         area: float,
-        polar: GlidePolar,
+        polar: Polar,
         lift_coefficient: float,
         pilot_drag_area: float,
         line_drag_area: float,
         **options: object,
     ) -> Canopy:
-        """A gliding ram-air canopy of ``area`` [m^2] flown at ``lift_coefficient`` on ``polar``.
+        """A gliding ram-air canopy of ``area`` [m^2] flown at ``lift_coefficient`` on ``polar``
+        (parabolic or tabulated, :mod:`skydyn.models.polar`).
 
         The system's drag coefficient is the canopy's polar C_D plus the pilot's and the lines'
         drag areas [m^2] over the area (FLIGHT-REFERENCE.md §2, after B. LeBlanc, Performance

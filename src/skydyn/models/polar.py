@@ -5,6 +5,8 @@ lift coefficients,
 
     C_D = C_D,min + k (C_L - C_L0)^2
 
+or a table of measured points (:class:`TabulatedPolar`), C_D interpolated between them.
+
 A body flown at a trim C_L glides steadily (lift = W cos(gamma), drag = W sin(gamma)) at
 
     tan(gamma) = C_D / C_L,   V = sqrt(2 W / (rho S C_R)),   C_R = sqrt(C_L^2 + C_D^2)
@@ -19,12 +21,22 @@ sqrt(W/S) / sqrt(rho).
 
 from __future__ import annotations
 
+import bisect
+import itertools
 import math
-from dataclasses import dataclass
+from collections.abc import Sequence
+from dataclasses import dataclass, field
 
 from ..checks import ParameterError, check_range
 
-__all__ = ["SPORT_RAM_AIR", "GlidePolar", "SteadyGlide", "steady_glide"]
+__all__ = [
+    "SPORT_RAM_AIR",
+    "GlidePolar",
+    "Polar",
+    "SteadyGlide",
+    "TabulatedPolar",
+    "steady_glide",
+]
 
 
 @dataclass(frozen=True)
@@ -61,6 +73,123 @@ class GlidePolar:
         low, high = self.lift_range
         check_range("trim lift coefficient", lift, low, high, "")
         return self.drag_min + self.k * (lift - self.lift_at_drag_min) ** 2
+
+
+@dataclass(frozen=True)
+class TabulatedPolar:
+    """A drag polar as a table of points (C_L, C_D), C_D interpolated in C_L between them.
+
+    The interpolant is the monotone piecewise cubic Hermite one (PCHIP; Fritsch & Carlson, "Monotone
+    piecewise cubic interpolation", SIAM J. Numer. Anal. 17(2), 1980, with the slopes of Fritsch &
+    Butland, 1984, as scipy's ``PchipInterpolator``, which the tests check it against to 1e-14). It
+    passes through every point, stays between the values of the two points around it (so a table of
+    positive drags never interpolates to a negative one, and a point of least drag is not undercut
+    the way a spline overshoots), and is exact for a parabola at its end slopes; two points give the
+    straight line. Written here rather than called from scipy, so that a jump with a tabulated polar
+    does not import scipy (0.3 s of a cold ``skydyn simulate``).
+
+    Parameters
+    ----------
+    lift_coefficients : sequence of float
+        C_L of the points [-], strictly increasing, in [-5, 5]; at least two.
+    drag_coefficients : sequence of float
+        C_D of the points [-], in (0, 5].
+    source : str
+        Where the table came from, for messages (a file name).
+    """
+
+    lift_coefficients: tuple[float, ...]
+    drag_coefficients: tuple[float, ...]
+    source: str = "table"
+    _slopes: tuple[float, ...] = field(init=False, repr=False, compare=False, default=())
+
+    def __post_init__(self) -> None:
+        lift = tuple(float(x) for x in self.lift_coefficients)
+        drag = tuple(float(x) for x in self.drag_coefficients)
+        where = f"polar {self.source}"
+        if len(lift) != len(drag):
+            raise ParameterError(
+                f"{where}: {len(lift)} lift and {len(drag)} drag coefficients; give one of each per point"
+            )
+        if len(lift) < 2:
+            raise ParameterError(f"{where}: {len(lift)} point(s); a polar table needs at least 2")
+        for k, (cl, cd) in enumerate(zip(lift, drag, strict=True)):
+            check_range(f"{where} C_L[{k}]", cl, -5.0, 5.0, "")
+            check_range(f"{where} C_D[{k}]", cd, 0.0, 5.0, "", low_open=True)
+            if k and cl <= lift[k - 1]:
+                raise ParameterError(
+                    f"{where} C_L[{k}] = {cl:g} is not above the point before it ({lift[k - 1]:g}); "
+                    "give the points in increasing C_L"
+                )
+        object.__setattr__(self, "lift_coefficients", lift)
+        object.__setattr__(self, "drag_coefficients", drag)
+        object.__setattr__(self, "_slopes", _pchip_slopes(lift, drag))
+
+    @classmethod
+    def sampled(
+        cls, polar: GlidePolar, lift_coefficients: Sequence[float], source: str = ""
+    ) -> TabulatedPolar:
+        """The table of ``polar`` at ``lift_coefficients`` [-] (inside its range)."""
+        lift = tuple(float(x) for x in lift_coefficients)
+        return cls(lift, tuple(polar.drag(x) for x in lift), source or "sampled")
+
+    @property
+    def lift_range(self) -> tuple[float, float]:
+        """The lift coefficients the table holds for: its first and last C_L [-]."""
+        return self.lift_coefficients[0], self.lift_coefficients[-1]
+
+    def drag(self, lift: float) -> float:
+        """C_D [-] at lift coefficient ``lift``, which must lie inside the table."""
+        x, y, d = self.lift_coefficients, self.drag_coefficients, self._slopes
+        check_range(f"trim lift coefficient (polar {self.source})", lift, x[0], x[-1], "")
+        k = bisect.bisect_right(x, lift) - 1
+        if x[k] == lift:
+            return y[k]
+        h = x[k + 1] - x[k]
+        t = (lift - x[k]) / h
+        # The cubic Hermite basis on [x_k, x_k+1].
+        return (
+            (1.0 + 2.0 * t) * (1.0 - t) ** 2 * y[k]
+            + t * (1.0 - t) ** 2 * h * d[k]
+            + t * t * (3.0 - 2.0 * t) * y[k + 1]
+            + t * t * (t - 1.0) * h * d[k + 1]
+        )
+
+
+def _pchip_slopes(x: tuple[float, ...], y: tuple[float, ...]) -> tuple[float, ...]:
+    """PCHIP's slopes at the points: Fritsch–Butland's weighted harmonic mean of the secants inside
+    (zero at a local extremum), the three-point formula limited to keep the shape at the ends."""
+    h = [b - a for a, b in itertools.pairwise(x)]
+    secant = [(y[k + 1] - y[k]) / h[k] for k in range(len(h))]
+    if len(h) == 1:
+        return secant[0], secant[0]
+    slopes = [0.0] * len(x)
+    for k in range(1, len(x) - 1):
+        before, after = secant[k - 1], secant[k]
+        if _sign(before) == _sign(after) != 0:
+            w1, w2 = 2.0 * h[k] + h[k - 1], h[k] + 2.0 * h[k - 1]
+            slopes[k] = (w1 + w2) / (w1 / before + w2 / after)
+    slopes[0] = _end_slope(h[0], h[1], secant[0], secant[1])
+    slopes[-1] = _end_slope(h[-1], h[-2], secant[-1], secant[-2])
+    return tuple(slopes)
+
+
+def _end_slope(h0: float, h1: float, m0: float, m1: float) -> float:
+    """The slope at an end: the three-point formula, zeroed or capped where it would bend the shape."""
+    d = ((2.0 * h0 + h1) * m0 - h0 * m1) / (h0 + h1)
+    if _sign(d) != _sign(m0):
+        return 0.0
+    if _sign(m0) != _sign(m1) and abs(d) > 3.0 * abs(m0):
+        return 3.0 * m0
+    return d
+
+
+def _sign(value: float) -> int:
+    return (value > 0.0) - (value < 0.0)
+
+
+#: A drag polar: parabolic or tabulated; either gives C_D at a trim C_L (``drag``) over ``lift_range``.
+Polar = GlidePolar | TabulatedPolar
 
 
 @dataclass(frozen=True)

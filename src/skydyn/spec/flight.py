@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Any
 from ..checks import ParameterError, check_range
 from ..models.bodies import Canopy, Jumper
 from ..models.flight import Aircraft, Steering
-from ..models.polar import SPORT_RAM_AIR
+from ..models.polar import SPORT_RAM_AIR, Polar
 from ..models.schedule import DragSchedule
 from ..models.wind import CALM, MAX_WIND_SPEED, WindProfile, into_mean_wind
 
@@ -25,6 +25,7 @@ if TYPE_CHECKING:
     from .jump import JumpSpec
 
 __all__ = [
+    "canopy_polar",
     "flying_jumper",
     "forecast_temperature_offset",
     "horizontal",
@@ -208,14 +209,37 @@ def parse_drag_schedule(text: str) -> DragSchedule:
     return DragSchedule(by, tuple(rows), transition)
 
 
+def canopy_polar(spec: JumpSpec) -> Polar:
+    """The ram-air main's polar: the table ``canopy_polar`` names, else the sport polar."""
+    if spec.canopy_polar is None:
+        return SPORT_RAM_AIR
+    return _polar_table(*_stamp(spec.canopy_polar, "canopy_polar"))
+
+
+@functools.lru_cache(maxsize=16)
+def _polar_table(path: str, modified: int, size: int) -> Polar:
+    from ..io.polar_table import read_polar_table
+
+    return read_polar_table(path)
+
+
 def main_canopy(spec: JumpSpec, **options: Any) -> Canopy:
-    """The main: of pure drag, or a ram-air wing on the sport polar (a malfunctioned one drags only)."""
+    """The main: of pure drag, or a ram-air wing on its polar (a malfunctioned one drags only)."""
     area = spec.main_canopy_area()
     if spec.canopy_kind == "ram-air" and spec.main_malfunction == "none":
+        polar = canopy_polar(spec)
+        low, high = polar.lift_range
+        trim = spec.canopy_lift_coefficient
+        if not low <= trim <= high:
+            table = "the sport polar" if spec.canopy_polar is None else f"polar table {spec.canopy_polar!r}"
+            raise ParameterError(
+                f"canopy_lift_coefficient = {trim:g} is outside the valid range [{low:g}, {high:g}]: "
+                f"the trim C_L must lie inside {table}"
+            )
         return Canopy.ram_air(
             area,
-            SPORT_RAM_AIR,
-            spec.canopy_lift_coefficient,
+            polar,
+            trim,
             pilot_drag_area=spec.pilot_drag_area,
             line_drag_area=spec.line_drag_area,
             **options,

@@ -149,6 +149,16 @@ class FlightFields:
         default=0.93,
         metadata=_m("canopy", "lift_coefficient", "dimensionless", "ram-air trim lift coefficient"),
     )
+    canopy_polar: str | None = field(
+        default=None,
+        metadata=_m(
+            "canopy",
+            "polar",
+            None,
+            "ram-air: CSV of the main's polar, columns cl and cd (C_L rising; C_D interpolated by "
+            "monotone cubic, PCHIP); default the sport polar, calibrated to 20 mph forward, 7 down",
+        ),
+    )
     pilot_drag_area: float = field(
         default=0.4,
         metadata=_m("canopy", "pilot_drag_area", "area", "ram-air: the pilot's drag area under canopy [m^2]"),

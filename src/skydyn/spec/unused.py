@@ -30,6 +30,7 @@ _MAIN = (
     "main_malfunction",
     "malfunction_drag_fraction",
     "cutaway_altitude",
+    "canopy_polar",
     "canopy_preset",  # not a field: a canopy preset the user named
 )
 _DROGUE = (
@@ -113,7 +114,7 @@ _UNUSED: tuple[tuple[tuple[str, ...], Any, str, str], ...] = (
         "with {cause}: they shape gravity = 'inverse-square' only",
     ),
     (
-        ("canopy_lift_coefficient", "pilot_drag_area", "line_drag_area"),
+        ("canopy_lift_coefficient", "canopy_polar", "pilot_drag_area", "line_drag_area"),
         lambda s: s.canopy_kind != "ram-air",
         "canopy_kind",
         "with {cause}: it shapes a ram-air main only (--canopy-kind ram-air, or [canopy] kind)",
