@@ -140,6 +140,9 @@ def test_factors_are_the_exact_ones_rounded_once(text: str, dimension: str, si: 
         ("32.174 ft/s^2", "acceleration", 32.174 * FOOT),
         ("9.8 m/s2", "acceleration", 9.8),
         ("3 g_0", "acceleration", 3 * STANDARD_GRAVITY),
+        ("20 deg/s", "angular_rate", 20.0),
+        ("0.5 rad/s", "angular_rate", 0.5 * 180 / math.pi),
+        ("10 rpm", "angular_rate", 60.0),
         ("13500 FT", "length", 13500 * FOOT),
         ("−5 m", "length", -5.0),
         ("+5 m", "length", 5.0),
@@ -386,6 +389,7 @@ UNITS = {
     "dimensionless": ["%", "percent"],
     "frequency": ["Hz", "1/s", "1/min"],
     "acceleration": ["m/s^2", "ft/s^2", "g_0"],
+    "angular_rate": ["deg/s", "rad/s", "rpm", "degree/second"],
 }
 
 
@@ -464,6 +468,7 @@ def test_format_quantity_digits() -> None:
         ("dimensionless", "", ""),
         ("frequency", "1/s", "1/s"),
         ("acceleration", "g", "g"),
+        ("angular_rate", "deg/s", "deg/s"),
     ],
 )
 def test_unit_labels(dimension: str, si_label: str, imperial_label: str) -> None:

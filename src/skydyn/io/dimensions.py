@@ -37,6 +37,8 @@ DIMENSIONS: MappingProxyType[str, Dimension] = MappingProxyType(
         "dimensionless": Dimension("dimensionless", "", "a plain number", "a plain number or a percentage"),
         "frequency": Dimension("1 / second", "1/s", "a frequency", "1/s or Hz"),
         "acceleration": Dimension("meter / second ** 2", "m/s^2", "an acceleration", "m/s^2 or ft/s^2"),
+        # Angles are degrees throughout skydyn, so a turn rate is in degrees per second.
+        "angular_rate": Dimension("degree / second", "deg/s", "a turn rate", "deg/s, rad/s or rpm"),
     }
 )
 
@@ -60,6 +62,7 @@ _SHARED = {
     "dimensionless": DisplayUnit("", "dimensionless", 3),
     "frequency": DisplayUnit("1/s", "1 / second", 3),
     "acceleration": DisplayUnit("g", "standard_gravity", 2),
+    "angular_rate": DisplayUnit("deg/s", "degree / second", 1),
 }
 
 #: The units values are printed in, by unit system and dimension.

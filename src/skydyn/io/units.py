@@ -215,7 +215,7 @@ def parse_quantity(field: str, text: str | float | int, dimension: str) -> float
         [m²], ``"speed"`` [m/s], ``"time"`` [s], ``"temperature"`` [K],
         ``"temperature_difference"`` [K], ``"density"`` [kg/m³], ``"pressure"``
         [Pa], ``"wing_loading"`` [kg/m², mass per area], ``"dimensionless"`` [-],
-        ``"frequency"`` [1/s] or ``"acceleration"`` [m/s²].
+        ``"frequency"`` [1/s], ``"acceleration"`` [m/s²] or ``"angular_rate"`` [deg/s].
 
     Returns
     -------

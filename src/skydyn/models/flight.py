@@ -14,12 +14,22 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from ..checks import ParameterError, check_range
-from ..constants import FOOT
+from ..constants import FOOT, STANDARD_GRAVITY
 
-__all__ = ["STEERING_MODES", "Aircraft", "Steering", "pattern_entry"]
+__all__ = [
+    "MAX_BANK",
+    "STEERING_MODES",
+    "Aircraft",
+    "Steering",
+    "pattern_entry",
+    "span_bank",
+    "turn_rate_at_bank",
+]
 
 #: Ways of flying a canopy with lift (:class:`Steering`).
 STEERING_MODES = ("heading", "into_wind", "target", "pattern")
+#: The largest bank angle of turns [deg].
+MAX_BANK = 70.0
 
 
 @dataclass(frozen=True)
@@ -97,21 +107,80 @@ class Steering:
         check_range("canopy heading", self.heading, 0.0, 360.0, "deg")
         if self.freefall_heading is not None:
             check_range("freefall heading", self.freefall_heading, 0.0, 360.0, "deg")
-        check_range("bank", self.bank, 0.0, 70.0, "deg")
+        check_range("bank", self.bank, 0.0, MAX_BANK, "deg")
         check_range("final_height", self.final_height, 0.0, 3000.0, "m")
         check_range("base_height", self.base_height, self.final_height, 3000.0, "m")
         check_range("downwind_height", self.downwind_height, self.base_height, 3000.0, "m")
 
     @classmethod
-    def from_turn_rate(cls, turn_rate: float, airspeed: float, **options: object) -> Steering:
-        """Steering whose turns are flown at ``turn_rate`` [deg/s] at ``airspeed`` [m/s].
+    def from_turn_rate(
+        cls,
+        turn_rate: float,
+        airspeed: float,
+        glide_angle: float = 0.0,
+        gravity: float = STANDARD_GRAVITY,
+        **options: object,
+    ) -> Steering:
+        """Steering whose turns are flown at ``turn_rate`` [deg/s] at ``airspeed`` [m/s] on a path
+        ``glide_angle`` [deg] below the horizon (a turning glide's,
+        :func:`~skydyn.models.polar.turn_at_rate`), under ``gravity`` [m/s^2].
 
-        A coordinated turn at rate omega and airspeed V banks at tan(phi) = omega V / g.
+        A coordinated turn at rate omega and airspeed V banks its lift by mu about the velocity,
+        tan(mu) = omega V / g. ``bank`` is the core's angle (:mod:`skydyn.core.flight`): the span's tilt
+        from the horizontal about the reference heading, the horizontal relative wind nudged 1 m/s
+        along the command; the span across a path gamma below the horizon turns the lift by
+        tan(mu) = (tan(bank) cos(gamma) + sin(delta) sin(gamma)) / cos(delta), delta the nudge's
+        angle. The bank is set for a heading error of 90° (the middle of a reversal, where the bank
+        is full): tan(delta) = 1 m/s / (V cos(gamma)).
         """
-        check_range("turn rate", turn_rate, 0.0, 180.0, "deg/s")
         check_range("airspeed", airspeed, 0.0, 150.0, "m/s", low_open=True)
-        bank = math.degrees(math.atan(math.radians(turn_rate) * airspeed / 9.80665))
-        return cls(bank=bank, **options)  # type: ignore[arg-type]
+        check_range("glide angle", glide_angle, 0.0, 89.0, "deg")
+        check_range("gravity", gravity, 0.0, 100.0, "m/s^2", low_open=True)
+        bank = span_bank(turn_rate, airspeed, glide_angle, gravity)
+        if not -1e-9 <= bank <= MAX_BANK + 1e-9:  # the turns a bank in [0, MAX_BANK] flies
+            low, high = (turn_rate_at_bank(b, airspeed, glide_angle, gravity) for b in (0.0, MAX_BANK))
+            check_range("turn rate", turn_rate, low, high, "deg/s")
+        return cls(bank=min(max(bank, 0.0), MAX_BANK), **options)  # type: ignore[arg-type]
+
+
+def span_bank(
+    turn_rate: float, airspeed: float, glide_angle: float, gravity: float = STANDARD_GRAVITY
+) -> float:
+    """The core's largest bank [deg] for a turn at ``turn_rate`` [deg/s], ``airspeed`` [m/s] and
+    ``glide_angle`` [deg] a quarter turn from its command (:meth:`Steering.from_turn_rate`); below 0
+    where the reference heading's nudge alone turns faster, above :data:`MAX_BANK` where no bank can."""
+    tan_mu = math.radians(turn_rate) * airspeed / gravity
+    gamma = math.radians(glide_angle)
+    delta = _nudge_angle(airspeed, gamma)
+    tan_bank = (tan_mu * math.cos(delta) - math.sin(delta) * math.sin(gamma)) / math.cos(gamma)
+    return math.degrees(math.atan(tan_bank)) / _full_bank()
+
+
+def turn_rate_at_bank(
+    bank: float, airspeed: float, glide_angle: float, gravity: float = STANDARD_GRAVITY
+) -> float:
+    """The heading rate [deg/s] of a turn at the core's ``bank`` [deg], ``airspeed`` [m/s] and
+    ``glide_angle`` [deg] a quarter turn from its command: :func:`span_bank` inverted."""
+    gamma = math.radians(glide_angle)
+    delta = _nudge_angle(airspeed, gamma)
+    tan_bank = math.tan(math.radians(bank) * _full_bank())
+    tan_mu = (tan_bank * math.cos(gamma) + math.sin(delta) * math.sin(gamma)) / math.cos(delta)
+    return math.degrees(gravity * tan_mu / airspeed)
+
+
+def _full_bank() -> float:
+    """The fraction of the largest bank flown a quarter turn from the command: the core banks by
+    tanh(error / 15°) of it (:mod:`skydyn.core.flight`)."""
+    from ..core.flight import BANK_ERROR_SCALE
+
+    return math.tanh(0.5 * math.pi / BANK_ERROR_SCALE)
+
+
+def _nudge_angle(airspeed: float, gamma: float) -> float:
+    """The reference heading's angle from the track a quarter turn from the command [rad]."""
+    from ..core.flight import REFERENCE_NUDGE
+
+    return math.atan2(REFERENCE_NUDGE, airspeed * math.cos(gamma))
 
 
 def pattern_entry(

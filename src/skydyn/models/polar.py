@@ -12,7 +12,8 @@ A body flown at a trim C_L glides steadily (lift = W cos(gamma), drag = W sin(ga
     tan(gamma) = C_D / C_L,   V = sqrt(2 W / (rho S C_R)),   C_R = sqrt(C_L^2 + C_D^2)
 
 sinking at V C_D / C_R and going forward at V C_L / C_R: at a fixed C_L the airspeed scales as
-sqrt(W/S) / sqrt(rho).
+sqrt(W/S) / sqrt(rho). Turning steadily at the same C_L (:func:`steady_turn`) it banks, flies
+faster and sinks faster.
 
 >>> polar = GlidePolar(drag_min=0.1970, k=1.6934, lift_at_drag_min=0.3582, lift_range=(0.2764, 0.9751))
 >>> round(polar.drag(0.45), 3)
@@ -34,8 +35,11 @@ __all__ = [
     "GlidePolar",
     "Polar",
     "SteadyGlide",
+    "SteadyTurn",
     "TabulatedPolar",
     "steady_glide",
+    "steady_turn",
+    "turn_at_rate",
 ]
 
 
@@ -226,6 +230,86 @@ def steady_glide(weight: float, density: float, lift_area: float, drag_area: flo
         glide_ratio=lift_area / drag_area,
         glide_angle=math.degrees(math.atan2(drag_area, lift_area)),
     )
+
+
+@dataclass(frozen=True)
+class SteadyTurn:
+    """A steady descending turn (a helix) through still air at a fixed lift coefficient."""
+
+    velocity_bank: float
+    """The bank about the velocity: the lift's tilt from the vertical plane through it [deg]."""
+    turn_rate: float
+    """The heading's rate of turn [deg/s]: tan(velocity_bank) = turn_rate V / g."""
+    airspeed: float
+    """Speed through the air [m/s]."""
+    sink_rate: float
+    """Vertical speed, downward [m/s]."""
+    glide_angle: float
+    """The path below the horizon [deg]."""
+    radius: float
+    """The helix's radius [m]: the horizontal airspeed over the turn rate (infinite unturned)."""
+
+
+def steady_turn(
+    weight: float, density: float, lift_area: float, drag_area: float, velocity_bank: float, gravity: float
+) -> SteadyTurn:
+    """The steady turn of a body of ``weight`` [N] flown at C_L S ``lift_area`` and C_D S ``drag_area``
+    [m^2], banked ``velocity_bank`` [deg, in [0, 89]] about its velocity, in ``density`` [kg/m^3] and
+    ``gravity`` [m/s^2].
+
+    On a helix at rate omega, airspeed V and path gamma below the horizon, the forces across the
+    velocity balance the weight's component and give the horizontal centripetal force, and the drag
+    the weight's component along the path (the balance of a steady coordinated turn, e.g. Etkin,
+    *Dynamics of Atmospheric Flight*, 1972, here with the path descending)::
+
+        L cos(mu) = W cos(gamma),   L sin(mu) = (W / g) omega V cos(gamma),   D = W sin(gamma)
+
+    so tan(mu) = omega V / g, tan(gamma) = (C_D / C_L) / cos(mu) and
+    V = sqrt(2 W cos(gamma) / (rho C_L S cos(mu))): steeper and faster than the straight glide
+    (mu = 0, :func:`steady_glide`), as a canopy's descent "always increases in a turn"
+    (FLIGHT-REFERENCE.md §2).
+    """
+    check_range("weight", weight, 0.0, 1e6, "N", low_open=True)
+    check_range("density", density, 0.0, 10.0, "kg/m^3", low_open=True)
+    check_range("drag area", drag_area, 0.0, 1e4, "m^2", low_open=True)
+    check_range("lift area", lift_area, 0.0, 1e4, "m^2", low_open=True)
+    check_range("gravity", gravity, 0.0, 100.0, "m/s^2", low_open=True)
+    check_range("velocity bank", velocity_bank, 0.0, 89.0, "deg")
+    mu = math.radians(velocity_bank)
+    gamma = math.atan(drag_area / lift_area / math.cos(mu))
+    speed = math.sqrt(2.0 * weight * math.cos(gamma) / (density * lift_area * math.cos(mu)))
+    omega = gravity * math.tan(mu) / speed
+    horizontal = speed * math.cos(gamma)
+    return SteadyTurn(
+        velocity_bank=velocity_bank,
+        turn_rate=math.degrees(omega),
+        airspeed=speed,
+        sink_rate=speed * math.sin(gamma),
+        glide_angle=math.degrees(gamma),
+        radius=horizontal / omega if omega > 0.0 else math.inf,
+    )
+
+
+def turn_at_rate(
+    weight: float, density: float, lift_area: float, drag_area: float, turn_rate: float, gravity: float
+) -> SteadyTurn:
+    """The :func:`steady_turn` whose rate is ``turn_rate`` [deg/s] (the arguments as there).
+
+    tan(mu) sqrt(cos(mu)) rises with the bank mu and the rest of omega V / g falls with it, so one
+    bank gives each rate; it is found by bisection, to the last few bits.
+    """
+    top = steady_turn(weight, density, lift_area, drag_area, 89.0, gravity).turn_rate
+    check_range("turn rate", turn_rate, 0.0, top, "deg/s")
+    low, high = 0.0, 89.0
+    for _ in range(200):
+        middle = 0.5 * (low + high)
+        if middle in (low, high):
+            break
+        if steady_turn(weight, density, lift_area, drag_area, middle, gravity).turn_rate < turn_rate:
+            low = middle
+        else:
+            high = middle
+    return steady_turn(weight, density, lift_area, drag_area, 0.5 * (low + high), gravity)
 
 
 #: A sport ram-air main's polar (C), calibrated to the dropzone.com Skydiving Handbook's figures

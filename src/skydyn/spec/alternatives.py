@@ -17,6 +17,7 @@ ALTERNATIVES: tuple[tuple[str, tuple[tuple[str, ...], ...]], ...] = (
     ("the freefall drag", (("terminal_speed",), ("drag_area",), ("cd", "area"))),
     ("the main canopy's size", (("wing_loading",), ("canopy_area",))),
     ("the main canopy's drag", (("canopy_cd",), ("canopy_kind",))),
+    ("the turns' bank", (("bank",), ("turn_rate",))),
     (
         "the drogue's deployment",
         (("drogue_deploy_time",), ("drogue_deploy_altitude",), ("drogue_deploy_speed",)),

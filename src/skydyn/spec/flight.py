@@ -11,13 +11,14 @@ from __future__ import annotations
 import dataclasses
 import functools
 import math
+from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from ..checks import ParameterError, check_range
 from ..models.bodies import Canopy, Jumper
-from ..models.flight import Aircraft, Steering
-from ..models.polar import SPORT_RAM_AIR, Polar
+from ..models.flight import MAX_BANK, Aircraft, Steering, span_bank
+from ..models.polar import SPORT_RAM_AIR, Polar, steady_turn, turn_at_rate
 from ..models.schedule import DragSchedule
 from ..models.wind import CALM, MAX_WIND_SPEED, WindProfile, into_mean_wind
 
@@ -31,6 +32,7 @@ __all__ = [
     "horizontal",
     "main_canopy",
     "parse_drag_schedule",
+    "turn_bank",
     "wind_profile",
 ]
 
@@ -154,7 +156,7 @@ def horizontal(spec: JumpSpec) -> dict[str, Any]:
     steering = Steering(
         mode=spec.steering,
         heading=spec.canopy_heading,
-        bank=spec.bank,
+        bank=spec.bank if spec.turn_rate is None else turn_bank(spec, spec.turn_rate),
         downwind_height=spec.pattern_downwind,
         base_height=spec.pattern_base,
         final_height=spec.pattern_final,
@@ -167,6 +169,58 @@ def horizontal(spec: JumpSpec) -> dict[str, Any]:
         "exit_position": (spec.exit_east, spec.exit_north),
         "target": (0.0, 0.0),
     }
+
+
+def turn_bank(spec: JumpSpec, turn_rate: float) -> float:
+    """The largest bank [deg] that turns the ram-air main at ``turn_rate`` [deg/s].
+
+    At the main's steady turning glide (:func:`~skydyn.models.polar.turn_at_rate`: trim C_L, the
+    airspeed and path of the turn) in the air halfway down the landing pattern, where turns are
+    flown (the glide the pattern's entry is computed at), a quarter turn from the command
+    (:meth:`~skydyn.models.flight.Steering.from_turn_rate`).
+    """
+    if spec.canopy_kind != "ram-air" or not spec.canopy:
+        raise ParameterError(
+            f"turn_rate = {turn_rate:g} deg/s needs a ram-air main, whose steady glide sets the bank "
+            "(--canopy-kind ram-air)"
+        )
+    main = Canopy.ram_air(
+        spec.main_canopy_area(),
+        canopy_polar(spec),
+        spec.canopy_lift_coefficient,
+        pilot_drag_area=spec.pilot_drag_area,
+        line_drag_area=spec.line_drag_area,
+    )
+    gravity = spec.gravity_model()(spec.ground_altitude)
+    weight = spec.mass * gravity
+    density = float(spec.air().density(spec.ground_altitude + 0.5 * spec.pattern_downwind))
+
+    def bank(velocity_bank: float) -> tuple[float, float]:  # the core's bank and the rate, at a turn
+        turn = steady_turn(weight, density, main.lift_area, main.drag_area, velocity_bank, gravity)
+        return span_bank(turn.turn_rate, turn.airspeed, turn.glide_angle, gravity), turn.turn_rate
+
+    # The range to 0.1 deg/s, inside the exact one.
+    low, high = (_rate_at(bank, 0.0) * 10.0, _rate_at(bank, MAX_BANK) * 10.0)
+    low, high = math.ceil(low) / 10.0, math.floor(high) / 10.0
+    if not low <= turn_rate <= high:
+        raise ParameterError(
+            f"turn_rate = {turn_rate:g} deg/s is outside the valid range [{low:g}, {high:g}] deg/s: "
+            f"this main turns at {low:g} deg/s unbanked (steered toward its heading) and at {high:g} "
+            f"deg/s at the largest bank, {MAX_BANK:g} deg"
+        )
+    turn = turn_at_rate(weight, density, main.lift_area, main.drag_area, turn_rate, gravity)
+    return Steering.from_turn_rate(turn_rate, turn.airspeed, turn.glide_angle, gravity).bank
+
+
+def _rate_at(bank: Callable[[float], tuple[float, float]], limit: float) -> float:
+    """The turn rate [deg/s] at which the core's bank is ``limit`` [deg] (it rises with the turn's)."""
+    low, high = 0.0, 89.0
+    for _ in range(200):
+        middle = 0.5 * (low + high)
+        if middle in (low, high):
+            break
+        low, high = (middle, high) if bank(middle)[0] < limit else (low, middle)
+    return bank(low)[1]
 
 
 def flying_jumper(spec: JumpSpec, jumper: Jumper) -> Jumper:

@@ -181,6 +181,16 @@ class FlightFields:
     bank: float = field(
         default=30.0, metadata=_m("flight", "bank", "dimensionless", "the largest bank angle of turns [deg]")
     )
+    turn_rate: float | None = field(
+        default=None,
+        metadata=_m(
+            "flight",
+            "turn_rate",
+            "angular_rate",
+            "the ram-air main's turn rate [deg/s], instead of bank: the bank that turns it at this rate "
+            "in its steady turning glide halfway down the landing pattern",
+        ),
+    )
     pattern_downwind: float = field(
         default=1000.0 * FOOT,
         metadata=_m("flight", "downwind", "length", "height above ground of the downwind leg [m]"),

@@ -33,6 +33,7 @@ _CONTEXT: dict[str, dict[str, Any]] = {
     "canopy_lift_coefficient": {"canopy_kind": "ram-air"},
     "pilot_drag_area": {"canopy_kind": "ram-air"},
     "line_drag_area": {"canopy_kind": "ram-air"},
+    "turn_rate": {"canopy_kind": "ram-air"},
 }
 _RANGE = re.compile(r"the valid range [\[(][^\])]*[\])](?: [^\s;:,]+)?")
 

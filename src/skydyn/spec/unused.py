@@ -31,6 +31,7 @@ _MAIN = (
     "malfunction_drag_fraction",
     "cutaway_altitude",
     "canopy_polar",
+    "turn_rate",
     "canopy_preset",  # not a field: a canopy preset the user named
 )
 _DROGUE = (
@@ -131,6 +132,13 @@ _UNUSED: tuple[tuple[tuple[str, ...], Any, str, str], ...] = (
         lambda s: s.canopy_kind != "ram-air" and s.jumper_lift_coefficient == 0.0,
         "canopy_kind",
         "with {cause}: only a body with lift is steered (--canopy-kind ram-air)",
+    ),
+    (
+        ("turn_rate",),
+        lambda s: s.canopy_kind != "ram-air",
+        "canopy_kind",
+        "with {cause}: a turn rate sets the bank of a ram-air main, from its steady glide "
+        "(--canopy-kind ram-air)",
     ),
     (
         ("canopy_heading",),
