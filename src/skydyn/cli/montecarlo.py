@@ -33,6 +33,7 @@ The file's [montecarlo] table gives the distributions, e.g.
   mass = { distribution = "normal", mean = "190 lb", sd = "10 lb" }
   deploy_altitude = { distribution = "truncnormal", mean = "3000 ft", sd = "200 ft", low = "2000 ft" }
   canopy_area = { distribution = "choice", values = ["150 sqft", "170 sqft", "190 sqft"] }
+  wind_levels = { speed_sd = "5 kt", direction_sd = 20 }      each level of a winds table or bulletin
 Distributions: normal (mean, sd), truncnormal (mean, sd, low and/or high), uniform (low, high),
 lognormal (median and sigma of ln x, or mean and sd of x), triangular (low, mode, high),
 choice (values, optional weights). Options given here override the file; --samples and --seed too.
@@ -167,7 +168,7 @@ def _run(args: argparse.Namespace) -> int:
         # Options typed here override the file, its distributions too: --mass 80 fixes the mass.
         kept = merge(dict.fromkeys(d.field for d in settings.distributions), dict.fromkeys(typed))
         distributions = tuple(d for d in settings.distributions if d.field in kept and d.field not in typed)
-        if settings.distributions and not distributions:
+        if settings.distributions and not distributions and settings.wind_levels is None:
             dropped = ", ".join(f"montecarlo.{d.field}" for d in settings.distributions)
             raise ParameterError(
                 f"nothing varies: the options given here ({', '.join(labels.values())}) replace the "
@@ -181,7 +182,7 @@ def _run(args: argparse.Namespace) -> int:
     spec, _ = spec_from_args(args, study)
     check_outputs(args, files=("samples-csv", "samples-parquet"), folders=("out",))
     settings = found[0]
-    if not settings.distributions:
+    if not settings.distributions and settings.wind_levels is None:
         raise ParameterError(
             "nothing varies: give the scenario file a [montecarlo] table of distributions "
             "(see 'skydyn montecarlo --help')"
@@ -210,6 +211,7 @@ def _run(args: argparse.Namespace) -> int:
         progress=not args.no_progress and sys.stderr.isatty(),
         density=args.density,
         within=_within(args.within, args.units),
+        wind_levels=settings.wind_levels,
     )
     warn("montecarlo", spec.warnings())
     if args.json:

@@ -15,8 +15,9 @@ The modules: :mod:`.distributions` (the distributions, their sampling and suppor
 :mod:`.settings` (a scenario file's ``[montecarlo]`` table), :mod:`.run` (seeded blocks of
 samples, simulated in batches; its docstring says how results stay reproducible),
 :mod:`.statistics` (percentiles and exceedance probabilities with their intervals),
-:mod:`.report` (:class:`MonteCarloResult`: its table, JSON-ready data and sample files) and
-:mod:`.outputs` (the outcomes summarised). Figures are drawn by :mod:`skydyn.plotting.montecarlo`.
+:mod:`.report` (:class:`MonteCarloResult`: its table, JSON-ready data and sample files),
+:mod:`.outputs` (the outcomes summarised) and :mod:`.wind_levels` (a wind profile's levels, each
+with its own error). Figures are drawn by :mod:`skydyn.plotting.montecarlo`.
 """
 
 from .distributions import DISTRIBUTIONS, MAX_SIGMA, TAIL_SDS, Distribution, check_support
@@ -25,6 +26,7 @@ from .report import MonteCarloResult
 from .run import BLOCK, check_scheduler_address, run_montecarlo
 from .settings import MAX_SAMPLES, MonteCarloSettings, parse_montecarlo
 from .statistics import CONFIDENCE, PERCENTILES, Exceedance, Percentile
+from .wind_levels import WindLevels
 
 __all__ = [
     "BLOCK",
@@ -41,6 +43,7 @@ __all__ = [
     "MonteCarloResult",
     "MonteCarloSettings",
     "Percentile",
+    "WindLevels",
     "check_scheduler_address",
     "check_support",
     "parse_montecarlo",

@@ -43,7 +43,7 @@ MAX_SIGMA = 5.0
 TAIL_SDS = 8.0
 
 #: The settings of a ``[montecarlo]`` table besides its distributions (for suggestions).
-_SETTINGS = ("samples", "seed", "thresholds")
+_SETTINGS = ("samples", "seed", "thresholds", "wind_levels")
 
 
 @dataclass(frozen=True)

@@ -21,6 +21,7 @@ from .distributions import Distribution
 from .landing import LandingScatter, landing_lines
 from .outputs import INPUT, OUTPUTS, SUMMARY_UNITS
 from .statistics import Exceedance, Percentile
+from .wind_levels import WindLevels
 
 __all__ = ["MonteCarloResult", "counted", "describe", "outcome_label", "outcome_unit", "outcome_value"]
 
@@ -119,6 +120,9 @@ class MonteCarloResult:
     landing : LandingScatter or None
         The landing points' ellipses and the probability of landing near the target, when the
         samples move horizontally (see :mod:`.landing`).
+    wind_levels : WindLevels or None
+        The errors drawn on each level of the wind profile (:mod:`.wind_levels`); the samples then
+        hold ``input.wind_speed[k]`` [m/s] and ``input.wind_direction[k]`` [deg from] for each level.
     """
 
     base: JumpSpec
@@ -129,6 +133,7 @@ class MonteCarloResult:
     exceedance: dict[str, Exceedance]
     runtime: float
     landing: LandingScatter | None = None
+    wind_levels: WindLevels | None = None
 
     @property
     def size(self) -> int:
@@ -141,6 +146,8 @@ class MonteCarloResult:
             (INPUT + d.field, DIMENSIONS[FIELDS[d.field].dimension].si_label)  # type: ignore[index]
             for d in self.distributions
         ]
+        for prefix, unit in (("wind_speed[", "m/s"), ("wind_direction[", "deg")):
+            names += [(n, unit) for n in self.samples if n.startswith(INPUT + prefix)]
         names += [(n, SUMMARY_UNITS[n]) for n in SUMMARY_UNITS]
         names.append(("status", ""))
         return names
@@ -185,6 +192,7 @@ class MonteCarloResult:
             "seed": self.seed,
             "runtime_s": self.runtime,
             "distributions": {d.field: d.describe() for d in self.distributions},
+            **({"wind_levels": self._wind_levels_dict()} if self.wind_levels is not None else {}),
             "percentiles": {
                 name: [
                     {"percent": p.percent, "value": p.value, "low": p.low, "high": p.high, "count": p.count}
@@ -206,6 +214,28 @@ class MonteCarloResult:
             **({"landing": self.landing.to_dict()} if self.landing is not None else {}),
         }
 
+    def _wind_levels_dict(self) -> dict[str, Any]:
+        assert self.wind_levels is not None
+        return {
+            "speed_sd": self.wind_levels.speed_sd,
+            "direction_sd": self.wind_levels.direction_sd,
+            "correlation_length": self.wind_levels.correlation_length,
+            "levels": len([n for n in self.samples if n.startswith(INPUT + "wind_speed[")]),
+        }
+
+    def _wind_levels_line(self, system: str) -> str:
+        assert self.wind_levels is not None
+        levels, speed = self.wind_levels, convert_si(self.wind_levels.speed_sd, "speed", system)
+        length = ""
+        if levels.correlation_length is not None:
+            shown = convert_si(levels.correlation_length, "length", system)
+            length = f"correlated as exp(-dz / {shown:.6g} {unit_label('length', system)})"
+        return (
+            f"wind at each of {self._wind_levels_dict()['levels']} levels ~ speed + normal(sd={speed:.6g} "
+            f"{unit_label('speed', system)}), direction + normal(sd={levels.direction_sd:.6g} deg), "
+            + (length or "independent levels")
+        )
+
     def table(self, system: str = "si", width: int | None = None) -> str:
         """The percentiles and exceedance probabilities as aligned text, in ``system``'s units.
 
@@ -226,7 +256,15 @@ class MonteCarloResult:
                 subsequent_indent="        ",
                 break_on_hyphens=False,
             )
-        if not self.distributions:
+        if self.wind_levels is not None:
+            lines += textwrap.wrap(
+                self._wind_levels_line(system),
+                width=max(width, 40),
+                initial_indent="    ",
+                subsequent_indent="        ",
+                break_on_hyphens=False,
+            )
+        elif not self.distributions:
             lines.append("    nothing")
         head_width = max(_HEAD, *(len(outcome_label(n, system)) for n in self.percentiles))
         lines += ["", f"  {'outcome':<{head_width}}{'percentile':>11}{'value':>10}   95 % interval"]

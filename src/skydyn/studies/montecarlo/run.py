@@ -7,14 +7,16 @@ probability of exceeding thresholds.
 Reproducibility: the samples are drawn in blocks of :data:`BLOCK` consecutive
 samples, block ``b`` from its own generator ``PCG64(SeedSequence(seed,
 spawn_key=(b,)))`` (numpy's recommended way to give independent streams to
-parallel work), each distribution in the order given. A sample's values
-depend only on the seed and its index, never on how the blocks are shared
-among threads, chunks or Dask workers, so the same seed gives the same study
-everywhere.
+parallel work), each distribution in the order given, then the wind levels'
+errors (:mod:`.wind_levels`: speed, direction and calm directions, each as the
+block's samples by the levels). A sample's values depend only on the seed and
+its index, never on how the blocks are shared among threads, chunks or Dask
+workers, so the same seed gives the same study everywhere.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from collections.abc import Mapping, Sequence
@@ -31,6 +33,7 @@ from .outputs import INPUT, OUTPUTS, SUMMARY_UNITS
 from .report import MonteCarloResult
 from .settings import MAX_SAMPLES, parse_threshold
 from .statistics import _exceedance, _percentiles
+from .wind_levels import WindLevels, level_reports
 
 __all__ = ["BLOCK", "check_scheduler_address", "run_montecarlo"]
 
@@ -60,10 +63,24 @@ def check_scheduler_address(address: str) -> str:
     return text
 
 
-def _draw(distributions: Sequence[Distribution], seed: int, block: int, size: int) -> dict[str, NDArray[Any]]:
-    """The values of block ``block`` (``size`` samples) for each distribution, in order."""
+def _draw(
+    distributions: Sequence[Distribution],
+    seed: int,
+    block: int,
+    size: int,
+    winds: tuple[WindLevels, Any] | None = None,
+) -> tuple[dict[str, NDArray[Any]], tuple[NDArray[np.float64], ...] | None]:
+    """The values of block ``block`` (``size`` samples) for each distribution, in order; then the
+    wind levels' errors (``winds``: the levels and the profile they vary), or None."""
     generator = np.random.Generator(np.random.PCG64(np.random.SeedSequence(seed, spawn_key=(block,))))
-    return {d.field: d.sample(generator, size) for d in distributions}
+    values = {d.field: d.sample(generator, size) for d in distributions}
+    return values, None if winds is None else winds[0].draw(generator, size, winds[1])
+
+
+def _wind_level_names(profile: Any) -> list[str]:
+    """The samples' columns of a study's drawn winds: each level's speed, then each one's direction."""
+    n = len(profile.altitudes)
+    return [f"wind_speed[{k}]" for k in range(n)] + [f"wind_direction[{k}]" for k in range(n)]
 
 
 def _run_blocks(
@@ -73,21 +90,29 @@ def _run_blocks(
     samples: int,
     blocks: Sequence[int],
     density: str,
+    winds: tuple[WindLevels, Any] | None = None,
 ) -> tuple[dict[str, NDArray[Any]], NDArray[np.void]]:
     """Draw and simulate some blocks of a study; their inputs and summary table (a unit of work)."""
     from ...engine.batch import simulate_chunk, simulate_packed
     from ...engine.varied import pack_varied
 
     inputs: dict[str, list[NDArray[Any]]] = {d.field: [] for d in distributions}
+    errors: list[tuple[NDArray[np.float64], ...]] = []
     indices = []
     for block in blocks:
         start = block * BLOCK
         size = min(BLOCK, samples - start)
-        for name, drawn in _draw(distributions, seed, block, size).items():
+        values, wind = _draw(distributions, seed, block, size, winds)
+        for name, drawn in values.items():
             inputs[name].append(drawn)
+        if wind is not None:
+            errors.append(wind)
         indices.append(np.arange(start, start + size))
     index = np.concatenate(indices)
     columns = {name: np.concatenate(parts) for name, parts in inputs.items()}
+    if winds is not None:  # per-level winds: a scenario per sample
+        per_sample = tuple(np.concatenate(parts) for parts in zip(*errors, strict=True))
+        return _run_windy(base, columns, winds[0], per_sample, index, density)
     packed = pack_varied(base, columns, density) if base.method == "rk4" else None
     if packed is not None:
 
@@ -112,6 +137,41 @@ def _run_blocks(
         limits.append(spec.t_max)
     # The method is not a numeric field, so every sample has the base's.
     table = simulate_chunk(scenarios, base.method, steps, limits, int(index[0]), "raise", "sample", density)
+    columns["sample"] = index
+    return columns, table
+
+
+def _run_windy(
+    base: JumpSpec,
+    columns: dict[str, NDArray[Any]],
+    levels: WindLevels,
+    errors: tuple[NDArray[np.float64], ...],
+    index: NDArray[Any],
+    density: str,
+) -> tuple[dict[str, NDArray[Any]], NDArray[np.void]]:
+    """The samples of :func:`_run_blocks` with each one's wind errors at the levels of its profile."""
+    from ...engine.batch import simulate_chunk
+
+    scenarios, steps, limits, speeds, directions = [], [], [], [], []
+    for k in range(len(index)):
+        changes = {name: float(column[k]) for name, column in columns.items()}
+        try:
+            spec = base.replace(**changes)
+            scenario = spec.to_scenario()
+            wind = levels.applied(scenario.wind, *(part[k] for part in errors))
+            scenarios.append(dataclasses.replace(scenario, wind=wind))
+        except (ValueError, OSError) as error:
+            shown = ", ".join([f"{n} = {v:.6g}" for n, v in changes.items()] + ["its wind levels"])
+            raise ParameterError(f"sample {int(index[k])} ({shown}): {error}") from None
+        speed, direction = level_reports(wind)
+        speeds.append(speed)
+        directions.append(direction)
+        steps.append(spec.dt)
+        limits.append(spec.t_max)
+    table = simulate_chunk(scenarios, base.method, steps, limits, int(index[0]), "raise", "sample", density)
+    for name, values in (("wind_speed", speeds), ("wind_direction", directions)):
+        for level, column in enumerate(np.asarray(values).T):
+            columns[f"{name}[{level}]"] = column
     columns["sample"] = index
     return columns, table
 
@@ -188,6 +248,7 @@ def run_montecarlo(
     density: str = "exact",
     chunk_size: int | None = None,
     within: float = DEFAULT_WITHIN,
+    wind_levels: WindLevels | None = None,
 ) -> MonteCarloResult:
     """Run a Monte Carlo study of ``base`` with ``distributions`` on its fields.
 
@@ -217,6 +278,10 @@ def run_montecarlo(
     within : float
         For a jump whose samples move horizontally, the distance from the target [m] whose
         probability of landing within is reported (see :mod:`.landing`); default 50 m.
+    wind_levels : WindLevels, optional
+        Errors on each level of the base's winds table or bulletin, drawn per sample
+        (:mod:`.wind_levels`); the samples gain the columns ``input.wind_speed[k]`` and
+        ``input.wind_direction[k]``, the wind each met at level k (m/s, deg from).
 
     Returns
     -------
@@ -234,10 +299,11 @@ def run_montecarlo(
     start_time = time.perf_counter()
     distributions, limits, client = _checked(base, distributions, samples, seed, thresholds, client, density)
     check_range("within", within, 0.0, MAX_WITHIN, "m", low_open=True)  # before any jump runs
+    winds = _winds(base, wind_levels)
     n_blocks = math.ceil(samples / BLOCK)
     per_task = _blocks_per_task(n_blocks, workers, client, chunk_size)
     tasks = (
-        (base, distributions, seed, samples, list(range(b, min(b + per_task, n_blocks))), density)
+        (base, distributions, seed, samples, list(range(b, min(b + per_task, n_blocks))), density, winds)
         for b in range(0, n_blocks, per_task)
     )
     bar = Progress(samples, progress, unit="sample")
@@ -247,15 +313,30 @@ def run_montecarlo(
         )
     finally:
         bar.close()
-    columns, codes = _gathered(parts, [d.field for d in distributions])
+    drawn = [d.field for d in distributions] + ([] if winds is None else _wind_level_names(winds[1]))
+    columns, codes = _gathered(parts, drawn)
     del parts
     columns["status"] = np.where(codes == 0, "landed", "time_limit")
     percentiles = {name: _percentiles(columns[name]) for name in OUTPUTS}
     exceedance = {name: _exceedance(columns[name], limit) for name, limit in limits.items()}
     landing = _landing(base, columns, within)
+    runtime = time.perf_counter() - start_time
     return MonteCarloResult(
-        base, distributions, seed, columns, percentiles, exceedance, time.perf_counter() - start_time, landing
+        base, distributions, seed, columns, percentiles, exceedance, runtime, landing, wind_levels
     )
+
+
+def _winds(base: JumpSpec, levels: WindLevels | None) -> tuple[WindLevels, Any] | None:
+    """The wind levels and the base's profile they vary, checked; None without levels."""
+    if levels is None:
+        return None
+    if not isinstance(levels, WindLevels):
+        raise ParameterError(f"wind_levels = {levels!r} is not a WindLevels")
+    from ...spec.flight import wind_profile
+
+    profile = wind_profile(base)
+    levels.check(profile, base.wind_table is not None or base.winds_aloft is not None)
+    return levels, profile
 
 
 def _landing(base: JumpSpec, columns: Mapping[str, NDArray[Any]], within: float) -> LandingScatter | None:

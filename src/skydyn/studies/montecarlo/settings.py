@@ -9,6 +9,9 @@ The table declares the study::
     mass = { distribution = "normal", mean = "190 lb", sd = "10 lb" }
     deploy_altitude = { distribution = "truncnormal", mean = "3000 ft", sd = "200 ft", low = "2000 ft" }
     canopy_area = { distribution = "choice", values = ["150 sqft", "170 sqft", "190 sqft"] }
+    wind_levels = { speed_sd = "5 kt", direction_sd = 20 }
+
+``wind_levels`` varies a winds table's or a bulletin's every level (:mod:`.wind_levels`).
 """
 
 from __future__ import annotations
@@ -27,6 +30,7 @@ from ...results import STANDARD_GRAVITY
 from ...spec import FIELDS
 from .distributions import DISTRIBUTIONS, Distribution, suggest
 from .outputs import OUTPUTS
+from .wind_levels import WindLevels, parse_wind_levels
 
 __all__ = ["MAX_SAMPLES", "MonteCarloSettings", "parse_montecarlo", "parse_threshold"]
 
@@ -46,6 +50,7 @@ class MonteCarloSettings:
     samples: int | None = None
     seed: int | None = None
     thresholds: Mapping[str, float] = field(default_factory=dict)
+    wind_levels: WindLevels | None = None
 
 
 def _shown_list(values: Sequence[Any]) -> str:
@@ -182,16 +187,20 @@ def _whole(name: str, value: Any, low: int) -> int:
 def parse_montecarlo(table: Mapping[str, Any], system: str = "si") -> MonteCarloSettings:
     """Parse a scenario file's ``[montecarlo]`` table (see the module docstring).
 
-    Keys are ``samples``, ``seed``, ``thresholds`` (outcome -> value, units allowed) and one
-    table per varied :class:`~skydyn.spec.JumpSpec` field; bare numbers are in the units of
+    Keys are ``samples``, ``seed``, ``thresholds`` (outcome -> value, units allowed),
+    ``wind_levels`` (:func:`~.wind_levels.parse_wind_levels`) and one table per varied
+    :class:`~skydyn.spec.JumpSpec` field; bare numbers are in the units of
     ``system`` (the file's ``units``). Unknown names are one-line
     :class:`~skydyn.checks.ParameterError` s suggesting the nearest valid one.
     """
     distributions = []
     thresholds: dict[str, float] = {}
     samples = seed = None
+    wind_levels = None
     for name, value in table.items():
-        if name == "samples":
+        if name == "wind_levels":
+            wind_levels = parse_wind_levels(value, system)
+        elif name == "samples":
             samples = _whole(name, value, 1)
         elif name == "seed":
             seed = _whole(name, value, 0)
@@ -208,4 +217,4 @@ def parse_montecarlo(table: Mapping[str, Any], system: str = "si") -> MonteCarlo
             raise ParameterError(f"unknown key montecarlo.{name}" + suggest(name))
         else:
             distributions.append(_distribution(name, value, system))
-    return MonteCarloSettings(tuple(distributions), samples, seed, thresholds)
+    return MonteCarloSettings(tuple(distributions), samples, seed, thresholds, wind_levels)
