@@ -149,6 +149,16 @@ class FlightFields:
         default=0.93,
         metadata=_m("canopy", "lift_coefficient", "dimensionless", "ram-air trim lift coefficient"),
     )
+    canopy_polar: str | None = field(
+        default=None,
+        metadata=_m(
+            "canopy",
+            "polar",
+            None,
+            "ram-air: CSV of the main's polar, columns cl and cd (C_L rising; C_D interpolated by "
+            "monotone cubic, PCHIP); default the sport polar, calibrated to 20 mph forward, 7 down",
+        ),
+    )
     pilot_drag_area: float = field(
         default=0.4,
         metadata=_m("canopy", "pilot_drag_area", "area", "ram-air: the pilot's drag area under canopy [m^2]"),
@@ -170,6 +180,16 @@ class FlightFields:
     )
     bank: float = field(
         default=30.0, metadata=_m("flight", "bank", "dimensionless", "the largest bank angle of turns [deg]")
+    )
+    turn_rate: float | None = field(
+        default=None,
+        metadata=_m(
+            "flight",
+            "turn_rate",
+            "angular_rate",
+            "the ram-air main's turn rate [deg/s], instead of bank: the bank that turns it at this rate "
+            "in its steady turning glide halfway down the landing pattern",
+        ),
     )
     pattern_downwind: float = field(
         default=1000.0 * FOOT,

@@ -30,6 +30,8 @@ _MAIN = (
     "main_malfunction",
     "malfunction_drag_fraction",
     "cutaway_altitude",
+    "canopy_polar",
+    "turn_rate",
     "canopy_preset",  # not a field: a canopy preset the user named
 )
 _DROGUE = (
@@ -113,7 +115,7 @@ _UNUSED: tuple[tuple[tuple[str, ...], Any, str, str], ...] = (
         "with {cause}: they shape gravity = 'inverse-square' only",
     ),
     (
-        ("canopy_lift_coefficient", "pilot_drag_area", "line_drag_area"),
+        ("canopy_lift_coefficient", "canopy_polar", "pilot_drag_area", "line_drag_area"),
         lambda s: s.canopy_kind != "ram-air",
         "canopy_kind",
         "with {cause}: it shapes a ram-air main only (--canopy-kind ram-air, or [canopy] kind)",
@@ -130,6 +132,13 @@ _UNUSED: tuple[tuple[tuple[str, ...], Any, str, str], ...] = (
         lambda s: s.canopy_kind != "ram-air" and s.jumper_lift_coefficient == 0.0,
         "canopy_kind",
         "with {cause}: only a body with lift is steered (--canopy-kind ram-air)",
+    ),
+    (
+        ("turn_rate",),
+        lambda s: s.canopy_kind != "ram-air",
+        "canopy_kind",
+        "with {cause}: a turn rate sets the bank of a ram-air main, from its steady glide "
+        "(--canopy-kind ram-air)",
     ),
     (
         ("canopy_heading",),
