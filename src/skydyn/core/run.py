@@ -42,7 +42,7 @@ def _compiled() -> Any:
 
 
 def _announce(driver: Any) -> Any:
-    """``driver``, saying on its first call whether it must be compiled (about a minute, once)."""
+    """``driver``, saying on its first call whether it must be compiled (a few minutes, once)."""
     name = getattr(driver, "__name__", "")
     if name in _READY:
         return driver
@@ -53,7 +53,7 @@ def _announce(driver: Any) -> Any:
         _READY.add(name)
         if _cached(driver):
             return driver(*args)
-        _LOG.warning("skydyn: compiling the core for this machine, once (about a minute) ...")
+        _LOG.warning("skydyn: compiling the core for this machine, once (a few minutes) ...")
         start = time.perf_counter()
         try:
             return driver(*args)
