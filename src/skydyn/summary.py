@@ -10,7 +10,6 @@ SummaryField(unit='m/s', dimension='speed', optional=True, label='impact speed')
 
 from __future__ import annotations
 
-import math
 from dataclasses import asdict, dataclass
 from typing import Any, NamedTuple
 
@@ -155,15 +154,19 @@ class Summary:
         return asdict(self)
 
 
-_COLUMN = {name: L.OUTPUT_FIELDS.index(name) for name in SUMMARY_FIELDS}
+_COLUMNS = [L.OUTPUT_FIELDS.index(name) for name in SUMMARY_FIELDS]
+_OPTIONAL = [field.optional for field in SUMMARY_FIELDS.values()]
 
 
 def summary_from_row(row: Any, code: int) -> Summary:
     """The Summary of a core output row or a summary-table row (None where NaN is optional)."""
-    values: dict[str, Any] = {}
-    table_row = isinstance(row, np.void)
-    numbers = None if table_row else row.tolist()  # Python floats, one conversion for the row
-    for name, field in SUMMARY_FIELDS.items():
-        value = float(row[name]) if numbers is None else numbers[_COLUMN[name]]
-        values[name] = None if field.optional and math.isnan(value) else value
+    if isinstance(row, np.void):
+        numbers = [float(row[name]) for name in SUMMARY_FIELDS]
+    else:
+        every = row.tolist()  # Python floats, one conversion for the row
+        numbers = [every[column] for column in _COLUMNS]
+    values = {
+        name: None if optional and value != value else value  # NaN != NaN
+        for name, optional, value in zip(SUMMARY_FIELDS, _OPTIONAL, numbers, strict=True)
+    }
     return Summary(status=L.STATUS_NAMES[code], **values)

@@ -68,7 +68,7 @@ def compilable(scenario: Any) -> bool:
     atmosphere with its own formulas, a gravity model, a trigger or inflation law class)
     are called from Python.
     """
-    if scenario.air.core_model().kind == L.PYTHON_MODEL:
+    if _cached_air_model(scenario.air).kind == L.PYTHON_MODEL:
         return False
     if gravity_model(scenario.gravity)[0] == L.PYTHON_MODEL:
         return False

@@ -34,11 +34,17 @@ def _compiled() -> Any:
 
     numba is imported here, on the first jump, never by ``import skydyn``.
     """
+    if _DRIVERS:
+        return _DRIVERS[0]
     from . import drivers
     from .jit import compile_core
 
     compile_core()
+    _DRIVERS.append(drivers)
     return drivers
+
+
+_DRIVERS: list[Any] = []
 
 
 def _announce(driver: Any) -> Any:
