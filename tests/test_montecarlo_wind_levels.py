@@ -142,7 +142,11 @@ def test_levels_without_a_profile_are_refused(fields, message):
             "correlation_length = 0 m is outside the valid range (0, 100000] m",
         ),
         ({"speed_sd": "5 m"}, "montecarlo.wind_levels.speed_sd = '5 m' has the dimension of a length"),
-        ({"direction_sd": "x deg"}, "direction_sd = 'x deg' is not a number of degrees"),
+        (
+            {"direction_sd": "x deg"},
+            "direction_sd = 'x deg' is not a quantity: it does not start with a number",
+        ),
+        ({"direction_sd": "20 m"}, "direction_sd = '20 m' has the dimension of a length, not an angle"),
         ({"speed_sdd": 1}, "unknown key montecarlo.wind_levels.speed_sdd; did you mean 'speed_sd'?"),
         (
             {"speed_sd": 0, "direction_sd": 0},

@@ -143,6 +143,11 @@ def test_factors_are_the_exact_ones_rounded_once(text: str, dimension: str, si: 
         ("20 deg/s", "angular_rate", 20.0),
         ("0.5 rad/s", "angular_rate", 0.5 * 180 / math.pi),
         ("10 rpm", "angular_rate", 60.0),
+        ("30 deg", "angle", 30.0),
+        ("30 degrees", "angle", 30.0),
+        ("30°", "angle", 30.0),
+        ("0.5 rad", "angle", 0.5 * 180 / math.pi),
+        ("1 turn", "angle", 360.0),
         ("13500 FT", "length", 13500 * FOOT),
         ("−5 m", "length", -5.0),
         ("+5 m", "length", 5.0),
@@ -233,6 +238,12 @@ def test_wrong_dimension_message() -> None:
         ("temperature", "15 C", "temperature", "has the dimension of an electric charge, not a temperature"),
         ("acceleration", "3 g", "acceleration", "has the dimension of a mass, not an acceleration"),
         ("exit_speed", "5 m/s^3", "speed", "has the dimension [length]*[time]^-3, not a speed"),
+        ("bank", "30 m", "angle", "has the dimension of a length, not an angle"),
+        ("exit_altitude", "13500 °", "length", "has the dimension of an angle, not a length"),
+        ("bank", "30 %", "angle", "is a plain number, not an angle"),
+        ("drag_coefficient", "30 deg", "dimensionless", "has the dimension of an angle, not a plain number"),
+        ("turn_rate", "10 Hz", "angular_rate", "has the dimension of a frequency, not a turn rate"),
+        ("logistic_rate", "10 rpm", "frequency", "has the dimension of a turn rate, not a frequency"),
     ],
 )
 def test_wrong_dimension_names_field_value_and_unit(
@@ -269,7 +280,6 @@ def test_unknown_unit_message() -> None:
         ("13500 ft^999999999", "cannot read the unit 'ft^999999999'"),
         ("13500 m^(1/0)", "cannot read the unit 'm^(1/0)'"),
         ("13500 " + "(" * 20 + "ft" + ")" * 20, "cannot read the unit"),
-        ("13500 °", "cannot read the unit '°'"),
     ],
 )
 def test_text_that_is_not_a_quantity(text: str, reason: str) -> None:
@@ -389,6 +399,7 @@ UNITS = {
     "dimensionless": ["%", "percent"],
     "frequency": ["Hz", "1/s", "1/min"],
     "acceleration": ["m/s^2", "ft/s^2", "g_0"],
+    "angle": ["deg", "degrees", "rad", "°", "arcmin", "turn"],
     "angular_rate": ["deg/s", "rad/s", "rpm", "degree/second"],
 }
 
@@ -468,6 +479,7 @@ def test_format_quantity_digits() -> None:
         ("dimensionless", "", ""),
         ("frequency", "1/s", "1/s"),
         ("acceleration", "g", "g"),
+        ("angle", "deg", "deg"),
         ("angular_rate", "deg/s", "deg/s"),
     ],
 )

@@ -16,7 +16,7 @@ from ..spec import FIELDS, JumpSpec, check_alternatives, check_used, merge
 
 UNITS_NOTE = (
     "numbers may carry a unit (13500ft, 190lb, 120mph, 190sqft, 3000 ft); a bare number is in the "
-    "units of --units (default SI, or the file's units)"
+    "units of --units (default SI, or the file's units); angles are in degrees (30, 30deg, 0.52rad)"
 )
 _PREFIX = "spec_"
 
@@ -24,9 +24,14 @@ _PREFIX = "spec_"
 def _metavar(dimension: str | None, choices: tuple[str, ...] | None) -> str:
     if choices:
         return "{" + ",".join(choices) + "}"
-    return {"length": "ALT", "mass": "MASS", "area": "AREA", "speed": "SPEED", "time": "TIME"}.get(
-        dimension or "", "X"
-    )
+    return {
+        "length": "ALT",
+        "mass": "MASS",
+        "area": "AREA",
+        "speed": "SPEED",
+        "time": "TIME",
+        "angle": "DEG",
+    }.get(dimension or "", "X")
 
 
 def add_jump_options(parser: argparse.ArgumentParser) -> None:
@@ -86,7 +91,7 @@ def add_jump_options(parser: argparse.ArgumentParser) -> None:
         default=argparse.SUPPRESS,
         metavar="SPEED@DIR",
         help="a constant wind: its speed and the direction it blows from, e.g. 15kt@270 (a bare speed "
-        "is m/s, or kt with --units imperial), or calm",
+        "is m/s, or kt with --units imperial; the direction is in deg true, or carries deg or rad), or calm",
     )
 
 

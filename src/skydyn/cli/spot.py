@@ -40,7 +40,9 @@ def add_parser(subparsers: Any) -> None:
     )
     wind = parser.add_argument_group("wind (one source; default calm)")
     wind.add_argument(
-        "--wind", metavar="SPEED@DIR", help="a constant wind, e.g. 15kt@270 (from 270 deg true)"
+        "--wind",
+        metavar="SPEED@DIR",
+        help="a constant wind, e.g. 15kt@270 (from 270 deg true; the direction may carry deg or rad)",
     )
     wind.add_argument("--wind-table", metavar="CSV", help="winds by altitude: altitude, speed, direction")
     wind.add_argument("--winds-aloft", metavar="FILE", help="an NWS winds-aloft bulletin (FB/FD text)")
@@ -58,7 +60,10 @@ def add_parser(subparsers: Any) -> None:
     jump.add_argument("--ground-altitude", metavar="ALT", help="the drop zone's elevation MSL (default 0)")
     jump.add_argument("--aircraft-speed", metavar="SPEED", help="true airspeed on jump run (default 80 kt)")
     jump.add_argument(
-        "--jump-run", metavar="DEG", help="the run's ground track; default into the upper winds"
+        "--jump-run",
+        metavar="DEG",
+        help="the run's ground track [deg true; a bare number, or with deg or rad]; default into the upper "
+        "winds",
     )
     jump.add_argument("--offset", metavar="DIST", help="the run's offset right of the target (default 0)")
     jump.add_argument("--separation", metavar="DIST", help="separation at opening between solos (1000 ft)")
@@ -128,7 +133,7 @@ def run(args: argparse.Namespace) -> int:
             f"--exit-altitude = {height:g} m is outside the valid range (0, 20000] m above ground"
         )
     wind, air = _wind_and_air(args, ground, ground + height)
-    jump_run = None if args.jump_run is None else parse_quantity("--jump-run", args.jump_run, "dimensionless")
+    jump_run = None if args.jump_run is None else parse_quantity("--jump-run", args.jump_run, "angle")
     options: dict[str, Any] = {
         name: value
         for name, value in (

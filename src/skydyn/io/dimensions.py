@@ -37,7 +37,10 @@ DIMENSIONS: MappingProxyType[str, Dimension] = MappingProxyType(
         "dimensionless": Dimension("dimensionless", "", "a plain number", "a plain number or a percentage"),
         "frequency": Dimension("1 / second", "1/s", "a frequency", "1/s or Hz"),
         "acceleration": Dimension("meter / second ** 2", "m/s^2", "an acceleration", "m/s^2 or ft/s^2"),
-        # Angles are degrees throughout skydyn, so a turn rate is in degrees per second.
+        # Angles are degrees throughout skydyn, so a turn rate is in degrees per second. pint counts
+        # the radian as dimensionless, so an angle is told from a plain number by its unit's radians
+        # (unit_text.angle_power): "30 deg" is 30 deg, not the 0.52 it is as a plain number.
+        "angle": Dimension("degree", "deg", "an angle", "deg or rad"),
         "angular_rate": Dimension("degree / second", "deg/s", "a turn rate", "deg/s, rad/s or rpm"),
     }
 )
@@ -62,6 +65,7 @@ _SHARED = {
     "dimensionless": DisplayUnit("", "dimensionless", 3),
     "frequency": DisplayUnit("1/s", "1 / second", 3),
     "acceleration": DisplayUnit("g", "standard_gravity", 2),
+    "angle": DisplayUnit("deg", "degree", 1),
     "angular_rate": DisplayUnit("deg/s", "degree / second", 1),
 }
 

@@ -106,8 +106,8 @@ def read_value(spec_field: SpecField, value: Any, where: str, system: str = "si"
     """Convert one file or command-line value to the field's SI value.
 
     A bare number is in the units of ``system`` (``"si"``, or ``"imperial"``: ft, lb, ft^2, mph,
-    lb/ft^2, lb/ft^3, and Fahrenheit degrees for a temperature offset); a value with a unit is read
-    in its unit.
+    lb/ft^2, lb/ft^3, and Fahrenheit degrees for a temperature offset; an angle is in degrees in
+    both); a value with a unit is read in its unit.
     """
     if spec_field.kind is bool:
         if isinstance(value, bool):
@@ -281,8 +281,10 @@ def schema_markdown() -> str:
         "table): then a bare number is in ft, lb, ft^2, mph, lb/ft^2 (wing loading), lb/ft^3 or",
         "Fahrenheit degrees (a temperature offset: 9 is 5 K), seconds and plain numbers staying as",
         "they are, and the output is imperial unless `--units` says otherwise. A number with a unit",
-        "is always read in its unit. `skydyn example NAME` prints commented examples; command-line",
-        "options override the file. Unknown sections and keys are errors that suggest the nearest name.",
+        "is always read in its unit. An angle (a heading, a direction, a bank, a latitude) is in",
+        'degrees in every unit system, or carries its unit (`bank = "30 deg"`, `"0.52 rad"`, `"30°"`).',
+        "`skydyn example NAME` prints commented examples; command-line options override the file.",
+        "Unknown sections and keys are errors that suggest the nearest name.",
         "",
         '`[jump]`, `[jumper]` and `[canopy]` may name a preset (`preset = "belly"`; `skydyn presets`',
         "lists them); the table's own keys override the preset's values, and a key replaces what the",
@@ -304,8 +306,6 @@ def schema_markdown() -> str:
             if f.section != section:
                 continue
             unit = DIMENSIONS[f.dimension].si_label if f.dimension else ""
-            if f.name == "latitude":
-                unit = "deg"
             default = "—" if f.default is None else f"`{f.default}`"
             meaning = f.help + (f" ({', '.join(f.choices)})" if f.choices else "")
             lines.append(f"| `{f.key}` | `{f.name}` | {unit} | {default} | {meaning} |")

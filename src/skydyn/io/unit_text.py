@@ -22,7 +22,7 @@ from .dimensions import DIMENSIONS
 if TYPE_CHECKING:
     import pint
 
-__all__ = ["UnreadableUnit", "dimension_words", "read_unit", "restate_message", "shown"]
+__all__ = ["UnreadableUnit", "angle_power", "dimension_words", "read_unit", "restate_message", "shown"]
 
 # Nouns for dimensions a wrong unit may have that are not in DIMENSIONS.
 _OTHER_NOUNS = {
@@ -55,6 +55,7 @@ def shown(value: object) -> str:
 
 
 _DEGREES = re.compile(r"(?:[°º˚]\s*|\bdeg(?:ree)?s?\s*)(c|f|k|celsius|fahrenheit|kelvin)\b", re.IGNORECASE)
+_DEGREE_SIGN = re.compile(r"[°º˚]")  # left once temperatures are rewritten: an angle's, as in 30°
 _SQUARE_OR_CUBIC = re.compile(
     r"\b(sq\.?|square|cu\.?|cubic)\s*"
     r"(ft|feet|foot|in|inch|inches|yd|yards?|mi|miles?|mm|cm|m|km|meters?|metres?)\b\.?",
@@ -80,6 +81,7 @@ def _normalized(unit_text: str) -> str:
     """Rewrite the spellings people type that pint does not read into ones it does."""
     text = " ".join(unit_text.translate(_TO_PINT).split())
     text = _DEGREES.sub(lambda match: {"c": "degC", "f": "degF", "k": "K"}[match.group(1)[0].lower()], text)
+    text = " ".join(_DEGREE_SIGN.sub(" degree ", text).split())
     text = _SQUARE_OR_CUBIC.sub(
         lambda match: f"{match.group(2)}**{3 if match.group(1)[0].lower() == 'c' else 2}", text
     )
@@ -192,17 +194,35 @@ def read_unit(registry: pint.UnitRegistry, unit_text: str, dimension: str) -> An
     return registry.Unit(registry.UnitsContainer({name: power for name, power in resolved.items() if power}))
 
 
-def dimension_words(registry: pint.UnitRegistry, dimensionality: Any) -> str:
-    """What a message says a wrong unit has: "the dimension of a length", ..."""
-    if not dimensionality:
+def angle_power(registry: pint.UnitRegistry, unit: Any) -> Fraction:
+    """The power of the radian in ``unit``: 1 for an angle (deg, rad, turn) or a turn rate (deg/s,
+    rpm), 0 for a plain number (%) or a frequency (Hz).
+
+    pint counts the radian as dimensionless, so that ``30 deg`` is the plain number 0.5236 and
+    ``1 Hz`` is 57.3 deg/s; its power is what tells an angle from a plain number.
+    """
+    power: Any = registry.get_root_units(unit)[1]._units.get("radian", 0)  # exact: a Fraction or an int
+    return Fraction(power)
+
+
+def dimension_words(registry: pint.UnitRegistry, unit: Any) -> str:
+    """What a message says a wrong unit has: "the dimension of a length", "of an angle", ..."""
+    dimensionality, angle = unit.dimensionality, angle_power(registry, unit)
+    if not dimensionality and not angle:
         return "no dimension"
     for info in DIMENSIONS.values():
         if info.si_unit in _OTHER_NOUNS:
             continue
-        if registry.Unit(info.si_unit).dimensionality == dimensionality:
+        target = registry.Unit(info.si_unit)
+        if target.dimensionality == dimensionality and angle_power(registry, target) == angle:
             return f"the dimension of {info.noun}"
-    for unit, noun in _OTHER_NOUNS.items():
-        if registry.Unit(unit).dimensionality == dimensionality:
+    if angle:  # deg^2, deg*m: the rest's words, with the angle
+        power = "an angle" if angle == 1 else f"an angle^{angle}"
+        if not dimensionality:
+            return f"the dimension of {power}"
+        return f"{dimension_words(registry, unit / registry.Unit('radian') ** angle)} times {power}"
+    for other, noun in _OTHER_NOUNS.items():
+        if registry.Unit(other).dimensionality == dimensionality:
             return f"the dimension of {noun}"
     parts = [
         name if power == 1 else f"{name}^{int(power) if float(power).is_integer() else float(power):g}"

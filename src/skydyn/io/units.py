@@ -54,7 +54,7 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 
 from ..checks import ParameterError
 from .dimensions import DIMENSIONS, DISPLAY_UNITS, UNIT_SYSTEMS, Dimension, DisplayUnit
-from .unit_text import UnreadableUnit, dimension_words, read_unit, restate_message, shown
+from .unit_text import UnreadableUnit, angle_power, dimension_words, read_unit, restate_message, shown
 
 if TYPE_CHECKING:
     import pint
@@ -191,8 +191,11 @@ def _conversion(unit_text: str, dimension: str) -> _Linear | str:
     except UnreadableUnit as unreadable:
         return f"is not a quantity: {unreadable.args[0]}; {_hint(info)}"
     target = registry.Unit(info.si_unit)
-    if units.dimensionality != target.dimensionality:
-        return f"has {dimension_words(registry, units.dimensionality)}, not {info.noun}; {_hint(info)}"
+    angle = angle_power(registry, target)
+    if units.dimensionality != target.dimensionality or angle_power(registry, units) != angle:
+        words = dimension_words(registry, units)
+        said = "is a plain number" if angle and words == "no dimension" else f"has {words}"  # "30 %"
+        return f"{said}, not {info.noun}; {_hint(info)}"
     try:
         return _Linear.between(registry, units, target)
     except Exception:  # pint refuses offset units in some products, such as degC**2/degC
@@ -215,7 +218,9 @@ def parse_quantity(field: str, text: str | float | int, dimension: str) -> float
         [m²], ``"speed"`` [m/s], ``"time"`` [s], ``"temperature"`` [K],
         ``"temperature_difference"`` [K], ``"density"`` [kg/m³], ``"pressure"``
         [Pa], ``"wing_loading"`` [kg/m², mass per area], ``"dimensionless"`` [-],
-        ``"frequency"`` [1/s], ``"acceleration"`` [m/s²] or ``"angular_rate"`` [deg/s].
+        ``"frequency"`` [1/s], ``"acceleration"`` [m/s²], ``"angle"`` [deg] or ``"angular_rate"``
+        [deg/s]. An angle is read in its unit (``30 deg``, ``0.5 rad``, ``30°``) and a bare one in
+        degrees; a plain number's unit may not be an angle's.
 
     Returns
     -------

@@ -2,8 +2,9 @@
 
 The form is ``SPEED@DIRECTION``: the speed with its unit (any unit pint reads for a speed:
 ``kt``, ``m/s``, ``mph``, ``km/h``; see :mod:`skydyn.io.units`), then ``@``, then the direction
-the wind blows *from* in degrees true (clockwise from north, 0–360; a trailing ``°``, ``deg``
-or ``T`` is allowed). ``calm``, ``0`` or a zero speed is no wind at all.
+the wind blows *from* in degrees true (clockwise from north, 0–360): a bare number of degrees, or
+an angle with its unit (``270°``, ``270 deg``, ``4.712 rad``), then ``T`` or ``true`` if wanted.
+``calm``, ``0`` or a zero speed is no wind at all.
 
 A bare speed (no unit) is in m/s, or in knots with ``units="imperial"``. Knots rather than the
 mph skydyn reads other imperial speeds in, because winds are forecast and reported in knots:
@@ -36,9 +37,8 @@ _FORM = (
     "give SPEED@DIRECTION such as 15kt@270 or '8 m/s @ 240' (the direction the wind blows from, "
     "0-360 deg true), or calm"
 )
-_DIRECTION = re.compile(
-    r"^\s*([+-]?[0-9]+(?:\.[0-9]*)?|\.[0-9]+)\s*(?:°|deg|degrees?)?\s*(?:t|true)?\s*$", re.I
-)
+# "true" after the direction, or "T" after its number or degrees (alone, T is a tesla to pint).
+_TRUE = re.compile(r"(?:\s*true|(?:(?<=[\d\s°])|(?<=deg)|(?<=degree)|(?<=degrees))t)\s*$", re.I)
 _CALM_WORDS = frozenset({"calm", "none", "0", "0.0"})
 
 
@@ -65,7 +65,7 @@ def parse_wind(text: str | float, units: str = "si", field: str = "--wind") -> W
     ------
     skydyn.checks.ParameterError
         One line naming ``field``, the text and the expected form: no ``@``, a speed that is not a
-        speed or outside [0, 150] m/s, a direction that is not a number in [0, 360] deg.
+        speed or outside [0, 150] m/s, a direction that is not an angle in [0, 360] deg.
 
     Examples
     --------
@@ -93,13 +93,7 @@ def parse_wind(text: str | float, units: str = "si", field: str = "--wind") -> W
         raise ParameterError(f"{field} = {shown(text)} {what}; {_FORM}")
     speed_text, direction_text = (part.strip() for part in stripped.split("@"))
     speed = _speed(field, text, speed_text, units)
-    match = _DIRECTION.match(direction_text)
-    if match is None:
-        raise ParameterError(
-            f"{field} = {shown(text)}: the direction {shown(direction_text)} is not a number of "
-            f"degrees; {_FORM}"
-        )
-    direction = float(match.group(1))
+    direction = _direction(field, text, direction_text)
     if not 0.0 <= direction <= 360.0:
         raise ParameterError(
             f"{field} = {shown(text)}: the direction {shown_float(direction)} deg is outside the valid "
@@ -108,6 +102,26 @@ def parse_wind(text: str | float, units: str = "si", field: str = "--wind") -> W
     if speed == 0.0:
         return CALM
     return WindProfile.constant(speed, direction)
+
+
+def _direction(field: str, text: str, direction_text: str) -> float:
+    """The direction part of a wind [deg]: degrees when bare, else an angle in its unit."""
+    angle_text = _TRUE.sub("", direction_text).strip()
+    try:
+        direction = parse_quantity("direction", angle_text, "angle")
+    except ParameterError as error:
+        reason = str(error).removeprefix(f"direction = {shown(angle_text)} ").split("; give", 1)[0]
+        if reason.startswith("is not a quantity"):
+            reason = "is not a number of degrees" + reason.removeprefix("is not a quantity")
+        raise ParameterError(
+            f"{field} = {shown(text)}: the direction {shown(direction_text)} {reason}; {_FORM}"
+        ) from None
+    if math.isnan(direction):
+        raise ParameterError(
+            f"{field} = {shown(text)}: the direction {shown(direction_text)} is not a number of "
+            f"degrees; {_FORM}"
+        )
+    return direction
 
 
 def _speed(field: str, text: str, speed_text: str, units: str) -> float:

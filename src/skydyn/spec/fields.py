@@ -310,9 +310,7 @@ class VerticalFields:
     )
     latitude: float | None = field(
         default=None,
-        metadata=_spec(
-            "gravity", "latitude", "dimensionless", "latitude of the drop zone for wgs84 gravity [deg]"
-        ),
+        metadata=_spec("gravity", "latitude", "angle", "latitude of the drop zone for wgs84 gravity [deg]"),
     )
     gravity_surface: float | None = field(
         default=None,

@@ -36,9 +36,7 @@ class FlightFields:
     )
     wind_direction: float | None = field(
         default=None,
-        metadata=_m(
-            "wind", "direction", "dimensionless", "the direction the constant wind blows from [deg true]"
-        ),
+        metadata=_m("wind", "direction", "angle", "the direction the constant wind blows from [deg true]"),
     )
     wind_table: str | None = field(
         default=None,
@@ -72,9 +70,7 @@ class FlightFields:
     )
     wind_veer: float = field(
         default=0.0,
-        metadata=_m(
-            "wind", "veer", "dimensionless", "turn of the wind's direction at every level [deg, clockwise]"
-        ),
+        metadata=_m("wind", "veer", "angle", "turn of the wind's direction at every level [deg, clockwise]"),
     )
     # The aircraft
     aircraft_speed: float = field(
@@ -92,7 +88,7 @@ class FlightFields:
         metadata=_m(
             "aircraft",
             "heading",
-            "dimensionless",
+            "angle",
             "jump-run heading [deg true]; default into the mean wind between exit and opening",
         ),
     )
@@ -174,12 +170,10 @@ class FlightFields:
     )
     canopy_heading: float = field(
         default=0.0,
-        metadata=_m(
-            "flight", "heading", "dimensionless", "the canopy's heading for steering = heading [deg true]"
-        ),
+        metadata=_m("flight", "heading", "angle", "the canopy's heading for steering = heading [deg true]"),
     )
     bank: float = field(
-        default=30.0, metadata=_m("flight", "bank", "dimensionless", "the largest bank angle of turns [deg]")
+        default=30.0, metadata=_m("flight", "bank", "angle", "the largest bank angle of turns [deg]")
     )
     turn_rate: float | None = field(
         default=None,

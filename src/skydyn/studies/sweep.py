@@ -174,7 +174,7 @@ def value_label(name: str, value: float, system: str = "si") -> str:
     from ..io.units import convert_si, unit_label
 
     dimension = FIELDS[name].dimension or "dimensionless"
-    unit = "deg" if name == "latitude" else unit_label(dimension, system)
+    unit = unit_label(dimension, system)
     shown = f"{float(convert_si(value, dimension, system)):.6g}"
     return f"{name} = {shown} {unit}" if unit else f"{name} = {shown}"
 

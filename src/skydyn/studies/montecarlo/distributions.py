@@ -261,8 +261,8 @@ class Distribution:
 
 
 def field_unit(name: str) -> str:
-    """The SI unit of field ``name`` as printed (deg for a latitude)."""
-    return "deg" if name == "latitude" else DIMENSIONS[FIELDS[name].dimension].si_label  # type: ignore[index]
+    """The SI unit of field ``name`` as printed (deg for an angle)."""
+    return DIMENSIONS[FIELDS[name].dimension].si_label  # type: ignore[index]
 
 
 def _support(d: Distribution) -> list[tuple[float, str]]:

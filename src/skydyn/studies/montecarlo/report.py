@@ -61,8 +61,6 @@ def _exceedance_head(name: str, threshold: float, system: str) -> str:
 
 
 def _field_unit(name: str, system: str) -> str:
-    if name == "latitude":
-        return "deg"
     return unit_label(FIELDS[name].dimension or "dimensionless", system)
 
 

@@ -148,7 +148,7 @@ def level_reports(profile: WindProfile) -> tuple[list[float], list[float]]:
 
 def parse_wind_levels(table: Any, system: str = "si") -> WindLevels:
     """``montecarlo.wind_levels`` from its scenario-file table: ``speed_sd`` a speed (bare in
-    ``system``'s units), ``direction_sd`` in degrees, ``correlation_length`` a length."""
+    ``system``'s units), ``direction_sd`` an angle (bare in degrees), ``correlation_length`` a length."""
     from ...io.scenario_file import in_units
     from ...io.units import parse_quantity
 
@@ -172,7 +172,7 @@ def parse_wind_levels(table: Any, system: str = "si") -> WindLevels:
         return parse_quantity(f"{where}.{key}", in_units(value, dimension, system), dimension)
 
     speed = quantity("speed_sd", "speed") if "speed_sd" in table else 0.0
-    direction = _degrees(f"{where}.direction_sd", table["direction_sd"]) if "direction_sd" in table else 0.0
+    direction = quantity("direction_sd", "angle") if "direction_sd" in table else 0.0
     length = quantity("correlation_length", "length") if "correlation_length" in table else None
     levels = WindLevels(speed, direction, length)
     if speed == 0.0 and direction == 0.0:
@@ -181,25 +181,3 @@ def parse_wind_levels(table: Any, system: str = "si") -> WindLevels:
             'spread, e.g. { speed_sd = "5 kt", direction_sd = 20 }, or leave wind_levels out'
         )
     return levels
-
-
-def _degrees(where: str, value: Any) -> float:
-    """An angle in degrees: a number, or text ending in deg, degrees or °."""
-    text = value
-    if isinstance(value, str):
-        text = value.strip()
-        for suffix in ("degrees", "degree", "deg", "°"):
-            if text.lower().endswith(suffix):
-                text = text[: -len(suffix)].strip()
-                break
-    if isinstance(text, bool) or not isinstance(text, int | float | str):
-        raise ParameterError(f"{where} = {shown_number(value)} must be a number of degrees")
-    try:
-        number = float(text)
-    except ValueError:
-        raise ParameterError(
-            f"{where} = {value!r} is not a number of degrees (e.g. 20 or '20 deg')"
-        ) from None
-    if not math.isfinite(number):
-        raise ParameterError(f"{where} = {value!r} is not a finite number; the valid range [0, 180] deg")
-    return number
