@@ -8,8 +8,9 @@ compiled core in summary mode, the best of five repeats:
 - gliding: the same jumps under a ram-air main on the sport polar, flown in a landing pattern.
 
 Reported as RK4 steps per second and as the ratio of each jump's cost to the calm one's.
-``python benchmarks/wind.py [--tree PATH]``: ``--tree`` runs the calm jumps on another checkout's
-``src`` (an earlier version) in a fresh process, for the cost before horizontal motion existed.
+``python benchmarks/wind.py [--tree PATH] [--rounds N]``: ``--tree`` times the calm jumps of another
+checkout's ``src`` (an earlier version) and of this one, each in fresh processes taken in turn
+(N rounds), for the cost before horizontal motion existed.
 """
 
 from __future__ import annotations
@@ -72,25 +73,30 @@ def rate(kind: str) -> tuple[float, float]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tree", help="another checkout whose calm jumps to time, for the cost before")
+    parser.add_argument("--rounds", type=int, default=5, help="rounds of fresh processes")
     parser.add_argument("--kind", default=None, help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.kind:  # a fresh process timing one kind, for --tree
         print(json.dumps(rate(args.kind)))
         return
     print(f"{N} jumps, best of {REPEAT}, {os.cpu_count()} CPUs")
-    before = [_tree_rate(args.tree)] if args.tree else []
     calm = rate("calm")
     for kind in ("calm", "wind", "gliding"):
         per_jump, steps = calm if kind == "calm" else rate(kind)
         cost = per_jump / calm[0]
         print(f"  {kind:<8} {per_jump * 1e3:8.3f} ms a jump {steps / 1e6:6.2f} M steps/s {cost:5.2f} x calm")
     if args.tree:
-        # The earlier checkout timed before and after this one's runs; its best (the least disturbed).
-        before.append(_tree_rate(args.tree))
-        old = min(before)
+        # Each tree's calm jumps in fresh processes, taken in turn so that both meet the same load;
+        # the best of each (the least disturbed).
+        here = str(ROOT)
+        old, new = [], []
+        for _ in range(args.rounds):
+            old.append(_tree_rate(args.tree))
+            new.append(_tree_rate(here))
+        before, now = min(old), min(new)
         print(
-            f"  calm on {args.tree}: {old[0] * 1e3:8.3f} ms a jump, {old[1] / 1e6:6.2f} M steps/s; "
-            f"now {calm[0] / old[0]:5.2f} x that"
+            f"  calm, best of {args.rounds} fresh processes: {args.tree} {before[0] * 1e3:.3f} ms a jump, "
+            f"this checkout {now[0] * 1e3:.3f} ms: {now[0] / before[0]:.3f} x"
         )
 
 
