@@ -448,3 +448,13 @@ def test_random_scenario_files_never_crash(capsys, tmp_path_factory, document):
     assert status in (0, 2)
     if status == 2:
         assert err.count("\n") == 1 and "Traceback" not in err
+
+
+def test_a_negative_quantity_with_a_unit_is_a_value_not_an_option(capsys):
+    common = ["simulate", "--wind", "10kt@270", "--json"]
+    assert main([*common, "--exit-east=-1500ft"]) == 0
+    expected = capsys.readouterr().out
+    assert main([*common, "--exit-east", "-1500ft"]) == 0
+    assert capsys.readouterr().out == expected
+    assert main([*common, "--exit-east", "-1500"]) == 0
+    assert capsys.readouterr().out != expected  # a bare number is metres: another exit point

@@ -1,5 +1,6 @@
 """Opening loads: each canopy's drag force and the load factor, against facts they must obey."""
 
+import numpy as np
 import pytest
 
 from skydyn import (
@@ -74,3 +75,40 @@ def test_a_simulate_error_after_imperial_input_states_its_range_in_imperial(caps
 
     assert main(["simulate", "--units", "imperial", "--mass", "3000"]) == 2
     assert "mass = 3000 lb is outside the valid range (0, 2204.623] lb" in capsys.readouterr().err
+
+
+def test_a_static_line_opening_fills_at_the_speed_through_the_air_not_the_downward_speed():
+    """Out of an aircraft at 130 kt, a T-10's lines stretch a second later at about 67 m/s through
+    the air while the jumper falls at under 10 m/s: the dynamic pressure, force and snatch come
+    from the first."""
+    from skydyn import simulate
+    from skydyn.spec import JumpSpec
+
+    spec = JumpSpec(
+        mass=136.08,
+        drag_area=0.5,
+        canopy="t10",
+        exit_altitude=381.0,
+        deploy_altitude=381.0,
+        aircraft_speed=66.88,
+        jump_run=90.0,
+    )
+    result = simulate(spec.to_scenario())
+    opening = result.openings()[0]
+    at = int(np.searchsorted(result.time, opening.line_stretch_time))
+    assert result.speed[at] < 10.0 < 60.0 < opening.line_stretch_speed
+    assert opening.line_stretch_speed == pytest.approx(result.airspeed[at], rel=1e-12)
+    q = 0.5 * result.density[at] * result.airspeed[at] ** 2
+    assert opening.line_stretch_dynamic_pressure == pytest.approx(q, rel=1e-12)
+    weight = spec.mass * STANDARD_GRAVITY
+    assert opening.peak_force > 4.0 * weight  # the opening shock, not the weight under canopy
+    assert opening.peak_force == pytest.approx(opening.peak_load_factor * weight, rel=0.1)
+
+
+def test_a_calm_jump_opens_at_its_downward_speed():
+    from skydyn import simulate
+
+    result = simulate(paper_scenario())
+    opening = result.openings()[0]
+    at = int(np.searchsorted(result.time, opening.line_stretch_time))
+    assert opening.line_stretch_speed == result.speed[at]

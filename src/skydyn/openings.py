@@ -110,8 +110,9 @@ def _peak(time: NDArray[np.float64], value: NDArray[np.float64]) -> tuple[float,
 
 
 def air_speed(result: JumpResult) -> NDArray[np.float64]:
-    """The speed through the air [m/s] along the jump: the one a canopy fills at."""
-    return result.speed
+    """The speed through the air [m/s] along the jump: the one a canopy fills at (with the
+    aircraft's throw and the wind, not the downward speed alone)."""
+    return result.airspeed
 
 
 def _at(result: JumpResult, values: NDArray[np.float64], t: float) -> float:

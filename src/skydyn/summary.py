@@ -91,9 +91,11 @@ class Summary:
     deploy_altitude: float | None
     """Altitude at deployment [m]."""
     deploy_speed: float | None
-    """Speed at deployment [m/s]."""
+    """Downward speed at deployment [m/s] (the speed through the air at line stretch is in the
+    openings report, ``JumpResult.openings()``)."""
     peak_deceleration_g: float | None
-    """Peak deceleration after deployment, the opening shock [g]."""
+    """Peak vertical deceleration after deployment, the opening shock [g]; a jump with horizontal
+    motion has its whole opening load in the openings report (the load factor)."""
     peak_deceleration_time: float | None
     """Time of the peak deceleration [s after exit]."""
     impact_speed: float | None

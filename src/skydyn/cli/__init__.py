@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import difflib
+import re
 import os
 import signal
 import sys
@@ -63,7 +64,18 @@ EPILOG = """examples:
 
 
 class _Parser(argparse.ArgumentParser):
-    """argparse, with usage errors reported on one line."""
+    """argparse, with usage errors reported on one line, and negative quantities as values.
+
+    argparse takes a token for a value rather than an option when it looks like a negative
+    number, by a pattern of its own (``-1500``, ``-.5``) that a unit defeats: ``--exit-east
+    -1500ft`` was refused as a missing value. No option of skydyn's starts with a digit, so any
+    token of a minus and a digit (or a point and a digit) is a value here.
+    """
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        # argparse's own attribute (CPython 3.8-3.14); without it the default stays.
+        self._negative_number_matcher = re.compile(r"^-\.?\d")
 
     def error(self, message: str) -> None:  # type: ignore[override]
         hint = ""
