@@ -82,8 +82,8 @@ JUMPERS = MappingProxyType(
             ),
             _preset(
                 "wingsuit",
-                "a wingsuit (Aura 5 polar), 77.5 kg, 2 m^2 at C_L 0.45: a 2.9 glide, 29 mph down, "
-                "82 mph forward at sea level",
+                "a wingsuit (Aura 5 polar), 77.5 kg, 2 m^2 at C_L 0.45: a 2.9 glide, 27 mph down, "
+                "76 mph forward at sea level",
                 "hartmandrector/polar (MIT) polar-data.ts, Aura 5: S 2 m^2, m 77.5 kg, C_D = 0.1014 + "
                 "0.4021 (C_L - 0.0790)^2 (FLIGHT-REFERENCE.md section 2)",
                 mass=77.5,

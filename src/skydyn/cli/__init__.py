@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import argparse
 import difflib
-import re
 import os
+import re
 import signal
 import sys
 import threading

@@ -71,10 +71,11 @@ class Steering:
     ----------
     mode : {"heading", "into_wind", "target", "pattern"}
         ``"heading"``: hold ``heading``; ``"into_wind"``: face the wind at the canopy's height;
-        ``"target"``: fly toward the target (facing the wind over it); ``"pattern"``: toward
-        the target above ``downwind_height``, then a landing pattern's downwind leg (with the
-        wind), base and final (into the wind) legs, entered at ``downwind_height``,
-        ``base_height`` and ``final_height`` above ground. Default ``"pattern"``.
+        ``"target"``: fly toward a point 20 m upwind of the target (arriving high, it turns back
+        and forth over it); ``"pattern"``: toward the target above ``downwind_height``, then a
+        landing pattern's downwind leg (with the wind), base and final (into the wind) legs,
+        entered at ``downwind_height``, ``base_height`` and ``final_height`` above ground.
+        Default ``"pattern"``.
     heading : float
         The canopy's heading in ``"heading"`` mode, and where the air is calm [deg true].
     freefall_heading : float, optional
