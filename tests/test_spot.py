@@ -274,3 +274,22 @@ def test_the_planned_opening_points_are_where_a_jump_from_the_planned_exit_opens
         # Flown to the target, a canopy the plan says reaches it lands near it.
         assert spot.reaches
         assert math.hypot(summary.landing_east, summary.landing_north) < 100.0
+
+
+def test_a_later_group_that_opens_first_is_taken_flying_back_toward_the_earlier_groups_opening():
+    # Freefliers fall faster than the belly group before them and open 5 s before it: their canopy,
+    # flying back along the run, must still be the separation away when the belly group opens.
+    wind = WindProfile.constant(15 * KNOT, 270.0)
+    plan = plan_spot(parse_load("belly:4,freefly:2"), wind, exit_altitude=EXIT, aircraft_speed=80 * KNOT)
+    belly, freefly = plan.groups
+    belly_opens = belly.exit_time + belly.flight.opening_time
+    freefly_opens = freefly.exit_time + freefly.flight.opening_time
+    assert freefly_opens < belly_opens
+    d = (math.sin(math.radians(plan.jump_run)), math.cos(math.radians(plan.jump_run)))
+    w = wind.at(freefly.flight.opening_altitude)
+    speed = freefly.flight.canopy_speed
+    back = (-speed * d[0] + w[0], -speed * d[1] + w[1])
+    flown = belly_opens - freefly_opens
+    at = (freefly.opening_point[0] + back[0] * flown, freefly.opening_point[1] + back[1] * flown)
+    gap = math.dist(at, belly.opening_point)
+    assert gap == pytest.approx(GROUP_SEPARATION, rel=1e-9)  # the interval is the least that holds it

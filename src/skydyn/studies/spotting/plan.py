@@ -216,7 +216,10 @@ def _sequence(
     separations: tuple[float, float],
 ) -> list[GroupSpot]:
     d = unit(context.track)
+    # Each canopy flies toward the other group's opening point, the critical case: the earlier
+    # group's along the run, the later group's (should it open first) back along it.
     velocity = {name: canopy_velocity(f, wind, context.track) for name, f in flights.items()}
+    back = {name: canopy_velocity(f, wind, context.track, -1.0) for name, f in flights.items()}
     spots: list[GroupSpot] = []
     for k, group in enumerate(groups):
         flight = flights[group.kind.name]
@@ -226,7 +229,7 @@ def _sequence(
             # Each earlier group sets a least exit time; the latest of them counts.
             for before in spots:
                 need = separations[0] if before.group.solo and group.solo else separations[1]
-                pair = (velocity[before.group.kind.name], velocity[group.kind.name])
+                pair = (velocity[before.group.kind.name], back[group.kind.name])
                 dt = exit_interval(before.flight, flight, context.ground_speed, pair, context.track, need)
                 t = max(t, before.exit_time + dt)
             before = spots[-1]

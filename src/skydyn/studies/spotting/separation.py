@@ -4,7 +4,8 @@ The separation between exit points is the aircraft's ground speed times the exit
 Skratch); the interval for a separation D at opening is D over the aircraft's ground speed less the
 canopy's along the run (sf-jumprun's ``calculateExitSeparation``, after S. Geens' APF Instructor A
 thesis "Exit Separation"; FLIGHT-REFERENCE.md §1). The canopy of the group before is taken flying
-along the run, toward the next group's opening point: the critical case.
+along the run, toward the next group's opening point: the critical case; when the later group
+opens first, its canopy is taken flying back along the run, toward the earlier group's.
 """
 
 from __future__ import annotations
@@ -34,13 +35,16 @@ LOW_RELATIVE_SPEED = 15.0
 MIN_RELATIVE_SPEED = 5.0
 
 
-def canopy_velocity(flight: KindFlight, wind: WindProfile, track: float) -> tuple[float, float]:
+def canopy_velocity(
+    flight: KindFlight, wind: WindProfile, track: float, toward: float = 1.0
+) -> tuple[float, float]:
     """A group's canopy ground velocity after opening (east, north) [m/s]: flying along the jump run
-    (toward the next group's opening point, the critical case) at its steady forward airspeed, in
-    the wind at its opening height."""
+    (``toward = 1``: toward the opening points of the groups after it) or back along it
+    (``toward = -1``: toward those of the groups before it) at its steady forward airspeed, in the
+    wind at its opening height."""
     d = unit(track)
     w = wind.at(flight.opening_altitude)
-    return flight.canopy_speed * d[0] + w[0], flight.canopy_speed * d[1] + w[1]
+    return toward * flight.canopy_speed * d[0] + w[0], toward * flight.canopy_speed * d[1] + w[1]
 
 
 def exit_interval(
@@ -53,7 +57,8 @@ def exit_interval(
 ) -> float:
     """The least time [s] between two groups' exits for ``separation`` [m] at the later opening.
 
-    ``canopy_velocity`` is each group's canopy ground velocity (east, north) [m/s] after opening.
+    ``canopy_velocity`` is (the earlier group's canopy ground velocity flying toward the later
+    group's opening point, the later group's flying toward the earlier's) (east, north) [m/s].
     Exiting ``dt`` apart, the later group opens at V d dt + x2 (V the aircraft's ground speed along
     the run's unit vector d, x the opening offsets, T the opening times) while the earlier canopy
     is at x1 + v1 (dt + T2 - T1): the separation is |(V d - v1) dt + x2 - x1 - v1 (T2 - T1)|; when
