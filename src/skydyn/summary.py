@@ -167,7 +167,7 @@ def summary_from_row(row: Any, code: int) -> Summary:
     else:
         every = row.tolist()  # Python floats, one conversion for the row
         numbers = [every[column] for column in _COLUMNS]
-    values = {
+    values: dict[str, Any] = {
         name: None if optional and value != value else value  # NaN != NaN
         for name, optional, value in zip(SUMMARY_FIELDS, _OPTIONAL, numbers, strict=True)
     }
