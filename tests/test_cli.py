@@ -458,3 +458,10 @@ def test_a_negative_quantity_with_a_unit_is_a_value_not_an_option(capsys):
     assert capsys.readouterr().out == expected
     assert main([*common, "--exit-east", "-1500"]) == 0
     assert capsys.readouterr().out != expected  # a bare number is metres: another exit point
+
+
+def test_example_without_a_name_lists_the_names(capsys):
+    assert main(["example"]) == 2
+    error = capsys.readouterr().err.strip()
+    assert len(error.splitlines()) == 1
+    assert all(name in error for name in EXAMPLES)

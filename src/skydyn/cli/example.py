@@ -14,10 +14,12 @@ def add_parser(subparsers: Any) -> None:
         help="print a commented scenario file",
         description="Print a commented example scenario file: skydyn example fun-jump > jump.toml",
     )
-    parser.add_argument("name", choices=list(EXAMPLES), help="which example")
+    parser.add_argument("name", nargs="?", choices=list(EXAMPLES), help="which example")
     parser.set_defaults(run=run)
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.name is None:
+        args.subparser.error(f"give the example's name, one of: {', '.join(EXAMPLES)}")
     print(example(args.name), end="")
     return 0
