@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
+from ..checks import ParameterError
 from ..examples import EXAMPLES, example
 
 
@@ -20,6 +21,6 @@ def add_parser(subparsers: Any) -> None:
 
 def run(args: argparse.Namespace) -> int:
     if args.name is None:
-        args.subparser.error(f"give the example's name, one of: {', '.join(EXAMPLES)}")
+        raise ParameterError(f"give the example's name, one of: {', '.join(EXAMPLES)}")
     print(example(args.name), end="")
     return 0
