@@ -465,3 +465,13 @@ def test_example_without_a_name_lists_the_names(capsys):
     error = capsys.readouterr().err.strip()
     assert len(error.splitlines()) == 1
     assert all(name in error for name in EXAMPLES)
+
+
+def test_winds_is_the_winds_table_not_an_abbreviation_of_winds_aloft(capsys, tmp_path):
+    table = tmp_path / "w.csv"
+    table.write_text("altitude [ft],speed [kt],direction [deg]\n0,5,270\n3000,10,280\n12000,25,290\n")
+    assert main(["simulate", "--wind-table", str(table), "--json"]) == 0
+    expected = capsys.readouterr().out
+    assert main(["simulate", "--winds", str(table), "--json"]) == 0
+    assert capsys.readouterr().out == expected
+    assert json.loads(expected)["freefall_drift"] > 100.0

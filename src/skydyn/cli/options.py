@@ -73,6 +73,7 @@ def add_jump_options(parser: argparse.ArgumentParser) -> None:
             )
             group.add_argument(
                 spec_field.option,
+                *_ALIASES.get(spec_field.name, ()),
                 dest=dest,
                 default=argparse.SUPPRESS,
                 metavar=_metavar(spec_field.dimension, spec_field.choices),
@@ -104,6 +105,11 @@ def add_units_option(parser: argparse.ArgumentParser | argparse._ArgumentGroup) 
         "--exit-altitude 13500 as 13500 ft (ft, lb, ft^2, mph, lb/ft^2, degF offsets); "
         "default the scenario file's units, else si",
     )
+
+
+#: Other spellings of some options: ``--winds FILE`` is the winds table (without it, argparse would
+#: read ``--winds`` as an abbreviation of ``--winds-aloft``).
+_ALIASES = {"wind_table": ("--winds",)}
 
 
 def unit_system(args: argparse.Namespace, document: ScenarioFile | None) -> str:

@@ -44,7 +44,9 @@ def add_parser(subparsers: Any) -> None:
         metavar="SPEED@DIR",
         help="a constant wind, e.g. 15kt@270 (from 270 deg true; the direction may carry deg or rad)",
     )
-    wind.add_argument("--wind-table", metavar="CSV", help="winds by altitude: altitude, speed, direction")
+    wind.add_argument(
+        "--wind-table", "--winds", metavar="CSV", help="winds by altitude: altitude, speed, direction"
+    )
     wind.add_argument("--winds-aloft", metavar="FILE", help="an NWS winds-aloft bulletin (FB/FD text)")
     wind.add_argument("--wind-station", metavar="ID", help="the bulletin's station, e.g. ABQ")
     jump = parser.add_argument_group("the load", "numbers may carry a unit; a bare number is in --units")
