@@ -74,7 +74,9 @@ def density_cells(air: Any, low: float, high: float) -> tuple[NDArray[np.float64
             bottoms = start + width * np.arange(n)
             values = air.density(np.minimum(bottoms[:, None] + width * _NODES, top))
             # Elementwise rather than a matrix product: no BLAS threads left spinning on the cores.
-            coefficients = sum(values[:, i : i + 1] * _CUBIC[i] for i in range(4))
+            coefficients = values[:, 0:1] * _CUBIC[0]
+            for i in range(1, 4):
+                coefficients = coefficients + values[:, i : i + 1] * _CUBIC[i]
             checks = np.minimum(bottoms[:, None] + width * _CHECKS, top)
             fitted = coefficients[:, :1] + _CHECKS * (
                 coefficients[:, 1:2] + _CHECKS * (coefficients[:, 2:3] + _CHECKS * coefficients[:, 3:4])
