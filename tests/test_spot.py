@@ -3,6 +3,7 @@ green and red lights, groups that cannot reach the target, and ``skydyn spot``'s
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 from pathlib import Path
@@ -25,7 +26,7 @@ from skydyn.studies.spotting import (
     parse_load,
     plan_spot,
 )
-from skydyn.studies.spotting.flights import GRAVITY, aircraft_on_track, unit
+from skydyn.studies.spotting.flights import GRAVITY, aircraft_on_track, pattern_turns, unit
 
 WINDS_ALOFT = Path(__file__).parent / "data" / "winds-aloft" / "FBUS31-2026-01-31-excerpt.txt"
 EXIT = 13500 * FOOT
@@ -166,8 +167,10 @@ def _target_from_opening(plan, distance, spot):
 
 
 def test_a_group_that_cannot_reach_the_target_is_reported():
-    # A wingsuit flown 90 deg off the run for three minutes opens kilometres away.
-    plan = plan_spot(parse_load("belly:2,wingsuit:1"), WindProfile.constant(8.0, 270.0), exit_altitude=EXIT)
+    # A wingsuit holding one heading 90 deg off the run for three minutes opens kilometres away.
+    straight = dataclasses.replace(GROUP_KINDS["wingsuit"], pattern=False, heading_offset=90.0)
+    load = (Group(GROUP_KINDS["belly"], 2), Group(straight))
+    plan = plan_spot(load, WindProfile.constant(8.0, 270.0), exit_altitude=EXIT)
     assert [s.group.kind.name for s in plan.groups] == ["belly", "wingsuit"]
     wingsuit = plan.groups[1]
     assert wingsuit.window is None and not wingsuit.reaches and wingsuit.reach_margin < 0.0
@@ -293,3 +296,92 @@ def test_a_later_group_that_opens_first_is_taken_flying_back_toward_the_earlier_
     at = (freefly.opening_point[0] + back[0] * flown, freefly.opening_point[1] + back[1] * flown)
     gap = math.dist(at, belly.opening_point)
     assert gap == pytest.approx(GROUP_SEPARATION, rel=1e-9)  # the interval is the least that holds it
+
+
+@pytest.mark.parametrize("wind", [WindProfile.from_reports([0, 1500, 4500], [4, 9, 16], [230, 250, 265]), CALM])
+def test_a_wingsuit_flies_its_pattern_and_opens_abeam_its_exit_within_reach(wind):
+    # Out to the left of the run, along it, back in: the along leg solved so that the opening lies
+    # abeam the exit. A direct simulation of the printed plan from the planned exit opens where the
+    # plan says, and its canopy flown to the target lands on it.
+    plan = plan_spot(parse_load("belly:4,wingsuit:1"), wind, exit_altitude=EXIT)
+    wingsuit = plan.groups[1]
+    flight = wingsuit.flight
+    d = unit(plan.jump_run)
+    along = flight.opening[0] * d[0] + flight.opening[1] * d[1]
+    # Abeam to within a turning circle: in calm air the along leg's shortest plan (two turns at one
+    # height, a reversal) opens 259 m back along the run, and a shorter one would reverse the other
+    # way and open 1.08 km forward; in the wind the interpolated split puts it within 150 m.
+    assert abs(along) < 300.0
+    assert wingsuit.reaches and wingsuit.window is not None
+    assert plan.green_light is not None and plan.green_light <= wingsuit.exit_distance <= plan.red_light
+    assert flight.freefall_heading == pytest.approx((plan.jump_run - 90.0) % 360.0)
+    turns = flight.freefall_turns
+    assert turns[-1][1] == pytest.approx((plan.jump_run + 90.0) % 360.0)  # back in toward the run
+    opening = wingsuit.group.kind.opening_height
+    out = plan.exit_altitude - plan.ground_altitude - turns[0][0]
+    # The out and in legs share the height left by the along leg equally (all of it, with none).
+    assert out == pytest.approx(turns[-1][0] - opening, rel=1e-9)
+    aircraft, _ = aircraft_on_track(80 * KNOT, plan.jump_run, wind.at(EXIT))
+    kind = wingsuit.group.kind
+    summary = simulate(
+        Scenario(
+            jumper=kind.jumper,
+            canopies=kind.canopies(0.0),
+            exit_altitude=EXIT,
+            gravity=GRAVITY,
+            wind=wind,
+            aircraft=aircraft,
+            steering=Steering(
+                mode="target", freefall_heading=flight.freefall_heading, freefall_turns=flight.freefall_turns
+            ),
+            exit_position=wingsuit.exit_point,
+            target=(0.0, 0.0),
+        )
+    ).summary
+    assert summary.opening_east == pytest.approx(wingsuit.opening_point[0], abs=1e-6)
+    assert summary.opening_north == pytest.approx(wingsuit.opening_point[1], abs=1e-6)
+    assert math.hypot(summary.landing_east, summary.landing_north) < 100.0
+
+
+def test_a_pattern_kinds_plan_keeps_the_translation_invariance_the_inversion_rests_on():
+    wind = WindProfile.from_reports([0, 1500, 4000], [3, 9, 18], [200, 240, 280])
+    kind = GROUP_KINDS["wingsuit"]
+    aircraft, _ = aircraft_on_track(40.0, 260.0, wind.at(EXIT))
+    d = unit(260.0)
+    heading, turns = pattern_turns(kind, 260.0, 0.4, EXIT - kind.opening_height)
+    turns = tuple((kind.opening_height + h, t) for h, t in turns)
+
+    def jump(s):
+        return simulate(
+            Scenario(
+                jumper=kind.jumper,
+                canopies=kind.canopies(0.0),
+                exit_altitude=EXIT,
+                gravity=GRAVITY,
+                wind=wind,
+                aircraft=aircraft,
+                steering=Steering(mode="heading", freefall_heading=heading, freefall_turns=turns),
+                exit_position=(s * d[0], s * d[1]),
+                target=(0.0, 0.0),
+            )
+        ).summary
+
+    base, moved = jump(0.0), jump(-2345.6)
+    for name in ("opening", "landing"):
+        for k, direction in enumerate(("east", "north")):
+            shift = getattr(moved, f"{name}_{direction}") - getattr(base, f"{name}_{direction}")
+            assert shift == pytest.approx(-2345.6 * d[k], abs=1e-6)
+
+
+def test_groups_that_may_leave_together_are_warned_of():
+    # A tracker's pattern takes its opening off the line: separation at opening alone lets it
+    # follow the freefliers at once, and the plan says that freefall separation is not assessed.
+    plan = plan_spot(parse_load("freefly:2,tracking:1"), WindProfile.constant(20 * KNOT, 270.0), exit_altitude=EXIT)
+    together = [w for w in plan.warnings if w.code == "together"]
+    interval = plan.groups[1].interval
+    assert interval is not None
+    assert (interval < 1.0) == bool(together)
+    held = plan_spot(
+        parse_load("freefly:2,tracking:1"), WindProfile.constant(20 * KNOT, 270.0), exit_altitude=EXIT, min_interval=5.0
+    )
+    assert not [w for w in held.warnings if w.code == "together"]

@@ -216,4 +216,9 @@ def plan_text(plan: Any, units: str) -> str:
         "  exit: distance along the run past (or before) the point abeam the target; opening altitude "
         "above the ground"
     )
+    plans = [(k, spot) for k, spot in enumerate(plan.groups) if spot.flight.freefall_heading is not None]
+    for k, spot in plans:
+        legs = [f"{spot.flight.freefall_heading:03.0f} deg from exit"]
+        legs += [f"{heading:03.0f} deg below {length(height)}" for height, heading in spot.flight.freefall_turns]
+        lines.append(f"  {k + 1} {spot.group.label} flies {', '.join(legs)} (heights above the ground)")
     return "\n".join(lines)

@@ -6,7 +6,8 @@ given heights. Both end segments (the ``EV_LEVEL`` event), and each segment eval
 smooth formula: its wind cell's line and its leg's command, fixed here at the segment's start.
 
 Steering (``JI_STEERING``), once a canopy with lift is open; in freefall a lifting jumper (a
-wingsuit, a tracking suit) holds its freefall heading:
+wingsuit, a tracking suit) flies its flight plan: a heading from exit, and up to two turns onto
+new headings at given heights above ground (each height ends a segment, as a pattern's legs do):
 
 - ``STEER_FIXED``: the canopy's heading;
 - ``STEER_INTO_WIND``: facing the wind at the canopy's height (the fixed heading in calm air);
@@ -79,15 +80,38 @@ def canopy_flying(qi, canopy_f, canopy_i, opened):
 
 
 @jit()
+def freefall_leg(h, jf, q):
+    """Fix a lifting jumper's freefall heading at altitude h, its flight plan's leg there; the next
+    turn's altitude below, or -inf. A jumper without lift has no plan (nothing to steer)."""
+    ground = jf[L.JF_GROUND]
+    height = h - ground - L.ON_BREAKPOINT
+    heading = jf[L.JF_FREEFALL_HEADING]
+    turn_2, turn_3 = jf[L.JF_FREEFALL_TURN_2], jf[L.JF_FREEFALL_TURN_3]
+    below = -np.inf
+    if jf[L.JF_JUMPER_LIFT_AREA] != 0.0 and turn_2 > 0.0:
+        if height > turn_2:
+            below = ground + turn_2
+        else:
+            heading = jf[L.JF_FREEFALL_HEADING_2]
+            if turn_3 > 0.0:
+                if height > turn_3:
+                    below = ground + turn_3
+                else:
+                    heading = jf[L.JF_FREEFALL_HEADING_3]
+    _heading(q, heading)
+    return below
+
+
+@jit()
 def fix_command(h, jf, ji, m):
-    """Fix the segment's heading command at altitude h; the next pattern height below, or -inf."""
+    """Fix the segment's heading command at altitude h; the next pattern height or freefall turn
+    below, or -inf."""
     q, qi = m[0], m[1]
     flying = canopy_flying(qi, m[5], m[6], m[7])
     qi[L.QI_LIFT] = 1 if flying or jf[L.JF_JUMPER_LIFT_AREA] != 0.0 else 0
     if not flying:
-        _heading(q, jf[L.JF_FREEFALL_HEADING])
         qi[L.QI_COMMAND] = L.COMMAND_FIXED
-        return -np.inf
+        return freefall_leg(h, jf, q)
     _heading(q, jf[L.JF_HEADING])
     steering = ji[L.JI_STEERING]
     q[L.Q_COMMAND_ANGLE] = 0.0

@@ -67,7 +67,13 @@ JF_BANK = 27  # the largest bank angle a turn is flown at [rad]
 JF_HAND = 28  # +1: a left-hand pattern (left turns), -1: right-hand
 JF_ENTRY_EAST = 29  # where the pattern's downwind leg starts [m] (skydyn.models.flight.pattern_entry)
 JF_ENTRY_NORTH = 30
-N_JF = 31
+#: A lifting jumper's freefall flight plan: after the first leg (``JF_FREEFALL_HEADING``), turns at
+#: these heights above ground [m] onto these headings [rad true]; a height of 0: no such turn.
+JF_FREEFALL_TURN_2 = 31
+JF_FREEFALL_HEADING_2 = 32
+JF_FREEFALL_TURN_3 = 33
+JF_FREEFALL_HEADING_3 = 34
+N_JF = 35
 
 # --- per jump, integers ---------------------------------------------------------------------------
 JI_AIR = 0  # row of the atmosphere pool

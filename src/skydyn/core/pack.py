@@ -322,6 +322,10 @@ def _pack_horizontal(scenario: Any, jf: NDArray[np.float64], ji: NDArray[np.int6
     jf[L.JF_EXIT_NORTH_SPEED] = north + wind_north
     freefall = steering.freefall_heading if steering.freefall_heading is not None else aircraft.heading
     jf[L.JF_FREEFALL_HEADING] = math.radians(freefall)
+    turns = ((L.JF_FREEFALL_TURN_2, L.JF_FREEFALL_HEADING_2), (L.JF_FREEFALL_TURN_3, L.JF_FREEFALL_HEADING_3))
+    for (height_field, heading_field), (height, heading) in zip(turns, steering.freefall_turns, strict=False):
+        jf[height_field] = height
+        jf[heading_field] = math.radians(heading)
     jf[L.JF_HEADING] = math.radians(steering.heading)
     jf[L.JF_TARGET_EAST], jf[L.JF_TARGET_NORTH] = scenario.landing_target
     jf[L.JF_DOWNWIND_HEIGHT] = steering.downwind_height

@@ -18,6 +18,7 @@ from ..constants import FOOT, STANDARD_GRAVITY
 
 __all__ = [
     "MAX_BANK",
+    "MAX_FREEFALL_TURNS",
     "STEERING_MODES",
     "Aircraft",
     "Steering",
@@ -79,8 +80,14 @@ class Steering:
     heading : float
         The canopy's heading in ``"heading"`` mode, and where the air is calm [deg true].
     freefall_heading : float, optional
-        The heading a jumper with lift (a wingsuit, a tracking suit) flies in freefall
-        [deg true]; default the jump run's.
+        The heading a jumper with lift (a wingsuit, a tracking suit) flies from exit [deg true];
+        default the jump run's.
+    freefall_turns : tuple of (float, float)
+        The rest of that jumper's freefall flight plan: up to two turns, each a height above the
+        ground [m] and the heading flown below it [deg true], heights descending. A wingsuit's
+        pattern beside the jump run, say: out from the run, back along it, in toward it
+        (Gerdes & Weiss, "Wingsuit Progression Part Three", *Parachutist*, August 2018). Each turn
+        is flown by banking the lift, as a canopy's (``bank``). Default none: one heading.
     bank : float
         The largest bank angle turns are flown at [deg], in [0, 70]. Default 30°: a moderate
         canopy turn (about 30°/s at 10 m/s airspeed).
@@ -94,6 +101,7 @@ class Steering:
     mode: str = "pattern"
     heading: float = 0.0
     freefall_heading: float | None = None
+    freefall_turns: tuple[tuple[float, float], ...] = ()
     bank: float = 30.0
     downwind_height: float = 1000.0 * FOOT
     base_height: float = 600.0 * FOOT
@@ -108,6 +116,7 @@ class Steering:
         check_range("canopy heading", self.heading, 0.0, 360.0, "deg")
         if self.freefall_heading is not None:
             check_range("freefall heading", self.freefall_heading, 0.0, 360.0, "deg")
+        object.__setattr__(self, "freefall_turns", _freefall_turns(self.freefall_turns))
         check_range("bank", self.bank, 0.0, MAX_BANK, "deg")
         check_range("final_height", self.final_height, 0.0, 3000.0, "m")
         check_range("base_height", self.base_height, self.final_height, 3000.0, "m")
@@ -222,3 +231,32 @@ def pattern_entry(
 
 def _unit(heading: float) -> tuple[float, float]:
     return math.sin(math.radians(heading)), math.cos(math.radians(heading))
+
+
+#: The most turns a freefall flight plan holds (the core's layout has room for two).
+MAX_FREEFALL_TURNS = 2
+#: The highest freefall turn above the ground [m].
+MAX_TURN_HEIGHT = 50_000.0
+
+
+def _freefall_turns(turns: object) -> tuple[tuple[float, float], ...]:
+    """The freefall turns as a tuple of (height [m], heading [deg]) pairs, checked."""
+    try:
+        rows = [tuple(turn) for turn in turns]  # type: ignore[attr-defined]
+    except TypeError:
+        rows = [()]
+    if any(len(row) != 2 for row in rows):
+        raise ParameterError(
+            f"freefall turns = {turns!r} is not a sequence of (height above ground [m], heading [deg]) pairs"
+        )
+    if len(rows) > MAX_FREEFALL_TURNS:
+        raise ParameterError(
+            f"freefall turns = {len(rows)} turns is outside the valid range [0, {MAX_FREEFALL_TURNS}]"
+        )
+    pairs = []
+    above = MAX_TURN_HEIGHT
+    for k, (height, heading) in enumerate(rows):
+        low = check_range(f"freefall turn {k + 1} height", height, 0.0, above, "m", low_open=True, high_open=k > 0)
+        pairs.append((low, check_range(f"freefall turn {k + 1} heading", heading, 0.0, 360.0, "deg")))
+        above = low
+    return tuple(pairs)

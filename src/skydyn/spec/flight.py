@@ -32,6 +32,7 @@ __all__ = [
     "horizontal",
     "main_canopy",
     "parse_drag_schedule",
+    "parse_freefall_plan",
     "turn_bank",
     "wind_profile",
 ]
@@ -161,6 +162,8 @@ def horizontal(spec: JumpSpec) -> dict[str, Any]:
         base_height=spec.pattern_base,
         final_height=spec.pattern_final,
         hand=spec.pattern_hand,
+        freefall_heading=spec.freefall_heading,
+        freefall_turns=() if spec.freefall_plan is None else parse_freefall_plan(spec.freefall_plan),
     )
     return {
         "wind": wind,
@@ -261,6 +264,25 @@ def parse_drag_schedule(text: str) -> DragSchedule:
         area = parse_quantity(f"drag_schedule drag area[{k}]", parts[1], "area")
         rows.append((x, area))
     return DragSchedule(by, tuple(rows), transition)
+
+
+def parse_freefall_plan(text: str) -> tuple[tuple[float, float], ...]:
+    """A freefall flight plan's turns from text: ``"9000ft 90, 6000ft 0"``, each a height above
+    ground [m] and the heading flown below it [deg true], either with a unit."""
+    from ..io.units import parse_quantity
+
+    turns = []
+    for k, entry in enumerate(str(text).split(",")):
+        parts = entry.split()
+        if len(parts) != 2:
+            raise ParameterError(
+                f"freefall_plan turn {k + 1} = {entry.strip()!r} is not 'HEIGHT HEADING'; give e.g. "
+                "'9000ft 90, 6000ft 0' (a height above ground and the heading flown below it)"
+            )
+        height = parse_quantity(f"freefall_plan height[{k + 1}]", parts[0], "length")
+        heading = parse_quantity(f"freefall_plan heading[{k + 1}]", parts[1], "angle")
+        turns.append((height, heading))
+    return tuple(turns)
 
 
 def canopy_polar(spec: JumpSpec) -> Polar:

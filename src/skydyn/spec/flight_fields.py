@@ -130,6 +130,26 @@ class FlightFields:
             "50 0.15' (downward speed); linear between rows unless 'step'",
         ),
     )
+    freefall_heading: float | None = field(
+        default=None,
+        metadata=_m(
+            "flight",
+            "freefall_heading",
+            "angle",
+            "a jumper with lift (wingsuit, tracking): the heading flown from exit [deg true]; "
+            "default the jump run's",
+        ),
+    )
+    freefall_plan: str | None = field(
+        default=None,
+        metadata=_m(
+            "flight",
+            "freefall_plan",
+            None,
+            "a jumper with lift: up to two turns in freefall, each a height above ground and the "
+            "heading flown below it: '9000ft 90, 6000ft 0' (m and deg true unless given units)",
+        ),
+    )
     # A ram-air main
     canopy_kind: str = field(
         default="drag",

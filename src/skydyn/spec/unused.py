@@ -134,6 +134,13 @@ _UNUSED: tuple[tuple[tuple[str, ...], Any, str, str], ...] = (
         "with {cause}: only a body with lift is steered (--canopy-kind ram-air)",
     ),
     (
+        ("freefall_heading", "freefall_plan"),
+        lambda s: s.jumper_lift_coefficient == 0.0,
+        "jumper_lift_coefficient",
+        "with {cause}: only a jumper with lift flies a heading in freefall (--jumper-lift-coefficient, "
+        "or --jumper wingsuit)",
+    ),
+    (
         ("turn_rate",),
         lambda s: s.canopy_kind != "ram-air",
         "canopy_kind",

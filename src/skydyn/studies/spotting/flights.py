@@ -115,6 +115,10 @@ class KindFlight:
     """The main's steady sink rate there [m/s]."""
     canopy_time: float
     """The longest time from deployment to the arrival height in the ring [s]."""
+    freefall_heading: float | None = None
+    """A flying kind's heading from exit [deg true]; None for a kind without lift."""
+    freefall_turns: tuple[tuple[float, float], ...] = ()
+    """Its flight plan's turns: heights above the ground [m] and the headings below them [deg true]."""
 
     def reach_margin(self, target_from_opening: Point) -> float:
         """How far inside the footprint a point lies (the opening to it) [m]; negative outside."""
@@ -151,6 +155,31 @@ def line_window(polygon: Sequence[Point], start: Point, direction: Point, margin
     return (low, high) if low <= high else None
 
 
+#: The along leg's signed share of the freefall height tried for a pattern kind (> 0: flown back
+#: along the run, < 0: forward along it): the out and in legs share the rest equally.
+PATTERN_SPLITS = tuple(float(x) for x in np.linspace(-0.9, 0.9, 13))
+
+
+def pattern_turns(
+    kind: GroupKind, track: float, split: float, freefall: float
+) -> tuple[float, tuple[tuple[float, float], ...]]:
+    """A pattern kind's freefall flight plan: the heading from exit [deg true] and its turns, each a
+    height above the opening height [m] and the heading below it.
+
+    Out on the kind's heading offset from the run, along it (back if ``split`` > 0, forward if < 0)
+    for ``|split|`` of the ``freefall`` height [m] between exit and opening, then back in toward the
+    run, the out and in legs sharing the rest equally so that they about cancel across the run.
+    """
+    out = (track + kind.heading_offset) % 360.0
+    back_in = (out + 180.0) % 360.0
+    share = abs(split)
+    if share < 1e-6:
+        return out, ((0.5 * freefall, back_in),)
+    along = (track + (180.0 if split > 0.0 else 0.0)) % 360.0
+    leg = 0.5 * (1.0 - share)
+    return out, (((1.0 - leg) * freefall, along), (leg * freefall, back_in))
+
+
 def _scenario(
     kind: GroupKind,
     heading: float,
@@ -158,9 +187,17 @@ def _scenario(
     common: dict[str, object],
     ground: float,
     arrival: float,
+    split: float | None = None,
 ) -> Scenario:
+    freefall_heading = (track + kind.heading_offset) % 360.0
+    turns: tuple[tuple[float, float], ...] = ()
+    if split is not None:
+        exit_altitude = float(common["exit_altitude"])  # type: ignore[arg-type]
+        freefall_heading, plan = pattern_turns(kind, track, split, exit_altitude - ground - kind.opening_height)
+        # The jump's ground is raised to the arrival height: the turns' heights are above it.
+        turns = tuple((kind.opening_height - arrival + height, turn) for height, turn in plan)
     steering = Steering(
-        mode="heading", heading=heading, freefall_heading=(track + kind.heading_offset) % 360.0
+        mode="heading", heading=heading, freefall_heading=freefall_heading, freefall_turns=turns
     )
     return Scenario(
         jumper=kind.jumper,
@@ -169,6 +206,46 @@ def _scenario(
         steering=steering,
         **common,  # type: ignore[arg-type]
     )
+
+
+def solve_split(
+    kind: GroupKind,
+    track: float,
+    common: dict[str, object],
+    ground: float,
+    arrival: float,
+    dt: float,
+    density: str,
+) -> float:
+    """The along leg's split (:func:`pattern_turns`) that opens a pattern kind nearest abeam its
+    exit (its opening's offset along the run nearest zero).
+
+    One batch of jumps over :data:`PATTERN_SPLITS`, then one at the linear interpolation between
+    the two splits of one sign that bracket a zero offset; the best of them. Near a zero split the
+    two turns make a reversal, flown left or right as the along leg is back or forward: a turning
+    circle's diameter (several hundred metres for a tracker) the offset jumps by, and the zero may
+    lie in that gap.
+    """
+
+    def along(splits: Sequence[float]) -> np.ndarray:
+        scenarios = [_scenario(kind, 0.0, track, common, ground, arrival, x) for x in splits]
+        table = simulate_table(scenarios, dt=dt, density=density)
+        if np.any(table["status"] != 0):
+            raise ParameterError(f"the {kind.name} group did not reach the arrival height in the time limit")
+        d = unit(track)
+        return np.asarray(table["opening_east"] * d[0] + table["opening_north"] * d[1])
+
+    splits = list(PATTERN_SPLITS)
+    offsets = list(along(splits))
+    for k in range(len(PATTERN_SPLITS) - 1):
+        a, b = offsets[k], offsets[k + 1]
+        x0, x1 = PATTERN_SPLITS[k], PATTERN_SPLITS[k + 1]
+        if (a >= 0.0) != (b >= 0.0) and x0 * x1 > 0.0:
+            root = float(x0 + (x1 - x0) * a / (a - b))
+            splits.append(root)
+            offsets.append(float(along([root])[0]))
+            break
+    return float(splits[int(np.argmin(np.abs(offsets)))])
 
 
 def fly_kinds(
@@ -210,9 +287,14 @@ def fly_kinds(
         "wind": wind,
         "aircraft": aircraft,
     }
+    splits = {
+        kind.name: solve_split(kind, track, common, ground_altitude, arrival_height, dt, density)
+        for kind in unique
+        if kind.pattern and kind.flies
+    }
     ring = [360.0 * k / headings for k in range(headings)]
     scenarios = [
-        _scenario(kind, heading, track, common, ground_altitude, arrival_height)
+        _scenario(kind, heading, track, common, ground_altitude, arrival_height, splits.get(kind.name))
         for kind in unique
         for heading in ring
     ]
@@ -223,12 +305,12 @@ def fly_kinds(
             f"the {unique[bad // headings].name} canopy did not reach the arrival height in the time limit"
         )
     return {
-        kind.name: _flight(kind, table[i * headings : (i + 1) * headings], atmosphere)
+        kind.name: _flight(kind, table[i * headings : (i + 1) * headings], scenarios[i * headings], arrival_height)
         for i, kind in enumerate(unique)
     }
 
 
-def _flight(kind: GroupKind, rows: np.ndarray, atmosphere: Atmosphere) -> KindFlight:
+def _flight(kind: GroupKind, rows: np.ndarray, scenario: Scenario, arrival: float) -> KindFlight:
     opening = (float(rows["opening_east"][0]), float(rows["opening_north"][0]))
     arrivals = tuple(
         (float(e) - opening[0], float(n) - opening[1])
@@ -237,7 +319,7 @@ def _flight(kind: GroupKind, rows: np.ndarray, atmosphere: Atmosphere) -> KindFl
     altitude = float(rows["deploy_altitude"][0])
     main = kind.canopies(0.0)[-1]
     glide = steady_glide(
-        kind.jumper.mass * GRAVITY, float(atmosphere.density(altitude)), main.lift_area, main.drag_area
+        kind.jumper.mass * GRAVITY, float(scenario.air.density(altitude)), main.lift_area, main.drag_area
     )
     return KindFlight(
         kind=kind,
@@ -249,4 +331,8 @@ def _flight(kind: GroupKind, rows: np.ndarray, atmosphere: Atmosphere) -> KindFl
         canopy_speed=glide.forward_speed,
         canopy_sink=glide.sink_rate,
         canopy_time=float(np.max(rows["canopy_time"])),
+        freefall_heading=scenario.steering.freefall_heading if kind.flies else None,
+        freefall_turns=tuple(
+            (height + arrival, heading) for height, heading in scenario.steering.freefall_turns
+        ),
     )

@@ -38,6 +38,10 @@ _LINE_DRAG_AREA = 0.5
 _TANDEM_PILOT_DRAG_AREA = 0.8
 _EXIT_WEIGHT = 190 * POUND
 _SIM = "USPA Skydiver's Information Manual 6-3"
+#: A flying group's pattern lies to the left of the run (as a left-hand pattern does, the one flown
+#: from a left-door aircraft; Gerdes & Weiss, "Wingsuit Progression Part Three", Parachutist,
+#: August 2018, who have wingsuits angle away from the run at exit and fly lanes beside it).
+_OUT_LEG = -90.0
 
 
 @dataclass(frozen=True)
@@ -63,7 +67,12 @@ class GroupKind:
     drogue_area : float
         A drogue's area [m^2] (C_D 0.8, thrown 3 s after exit, released by the main); 0: none.
     heading_offset : float
-        A flying jumper's freefall heading, clockwise from the jump run [deg]; ignored without lift.
+        A flying jumper's freefall heading from exit, clockwise from the jump run [deg]; ignored
+        without lift.
+    pattern : bool
+        Whether a flying jumper flies a pattern beside the run (:mod:`.flights`): out on
+        ``heading_offset``, along the run, then back in toward it; the along leg's direction and
+        length are solved for the jump's wind so that the group opens abeam its exit point.
     """
 
     name: str
@@ -75,6 +84,7 @@ class GroupKind:
     pilot_drag_area: float = _PILOT_DRAG_AREA
     drogue_area: float = 0.0
     heading_offset: float = 90.0
+    pattern: bool = False
 
     def __post_init__(self) -> None:
         check_range("canopy_area", self.canopy_area, 0.0, 100.0, "m^2", low_open=True)
@@ -131,24 +141,29 @@ def _kinds() -> dict[str, GroupKind]:
             ),
             GroupKind(
                 "tracking",
-                "tracking, 190 lb: 0.7 m^2, C_D 0.55, C_L 0.5 flown 90 deg off the jump run; a 170 "
+                "tracking, 190 lb: 0.7 m^2, C_D 0.55, C_L 0.5, a pattern left of the run; a 170 "
                 "ft^2 main opened at 3 500 ft",
                 "estimates within the tracking speeds jumpers report (80-100 mph down, about a 1:1 "
                 "glide), bounded by the flat 'Slick Sin' skydiver of hartmandrector/polar (C_D S 0.75 "
-                "m^2, FLIGHT-REFERENCE.md §2); tracking groups fly off the jump run at 90 deg",
+                "m^2, FLIGHT-REFERENCE.md §2); tracking groups fly a pattern beside the run, as wingsuits do",
                 Jumper(_EXIT_WEIGHT, 0.55, 0.7, lift_coefficient=0.5),
                 170 * FOOT**2,
                 3500 * FOOT,
+                heading_offset=_OUT_LEG,
+                pattern=True,
             ),
             GroupKind(
                 "wingsuit",
-                "a wingsuit on the Aura 5 polar, 77.5 kg, 2 m^2 at C_L 0.45, flown 90 deg off the jump "
-                "run; a 170 ft^2 main opened at 4 000 ft",
+                "a wingsuit on the Aura 5 polar, 77.5 kg, 2 m^2 at C_L 0.45, a pattern left of the run "
+                "(out, along it, back in); a 170 ft^2 main opened at 4 000 ft",
                 "hartmandrector/polar (MIT) polar-data.ts, Aura 5 (FLIGHT-REFERENCE.md §2); wingsuits "
-                "fly off the jump run and open higher than other solo jumpers (4 000 ft, an estimate)",
+                "fly a pattern beside the run (Gerdes & Weiss, Parachutist, August 2018) and open higher "
+                "than other solo jumpers (4 000 ft, an estimate)",
                 Jumper.flying(77.5, 2.0, AURA_5, 0.45),
                 170 * FOOT**2,
                 4000 * FOOT,
+                heading_offset=_OUT_LEG,
+                pattern=True,
             ),
             GroupKind(
                 "tandem",

@@ -18,7 +18,9 @@ each kind's flight relative to its exit (:mod:`.flights`), everything else is ve
   difference of their opening offsets and times. A relative speed V - v under 15 m/s is warned
   of; at or below 5 m/s no separation is usable (sf-jumprun's limits, FLIGHT-REFERENCE.md §1).
 
-The first group exits at the green light, the others one interval after the one before.
+The first group exits at the green light, the others one interval after the one before; a group
+whose window starts further along the run (a wingsuit flying its pattern back along it) waits for
+its window's start.
 """
 
 from __future__ import annotations
@@ -156,6 +158,7 @@ def plan_spot(
     start = green if green is not None else _fallback_start(windows, flights[groups[0].kind.name], context)
     spots = _sequence(groups, flights, windows, context, start, wind, (solo_separation, group_separation))
     warnings += _sequence_warnings(spots, red, margin)
+    warnings += _together_warnings(spots)
     return SpotPlan(
         jump_run=track,
         aircraft_heading=aircraft.heading,
@@ -234,6 +237,8 @@ def _sequence(
                 t = max(t, before.exit_time + dt)
             before = spots[-1]
             t = max(t, before.exit_time + context.min_interval)
+            if windows[k] is not None:  # a group whose window starts further on waits for it
+                t = max(t, (windows[k][0] - start) / context.ground_speed)
             required = separations[0] if before.group.solo and group.solo else separations[1]
             interval = t - before.exit_time
             v = velocity[before.group.kind.name]
@@ -258,6 +263,26 @@ def _sequence(
             )
         )
     return spots
+
+
+#: An exit interval below this leaves two groups in the door at once [s]: a stated limit.
+TOGETHER_INTERVAL = 1.0
+
+
+def _together_warnings(spots: Sequence[GroupSpot]) -> list[SpotWarning]:
+    """Groups that separation at opening lets exit at once (their openings lie apart: a flying
+    group's pattern takes it off the line)."""
+    return [
+        SpotWarning(
+            "together",
+            f"group {k + 1} ({spot.group.label}) may exit {spot.interval:.1f} s after group {k}: their "
+            "openings lie apart, but separation in freefall and in the door is not assessed; give a "
+            "least interval (--min-interval)",
+            k,
+        )
+        for k, spot in enumerate(spots)
+        if spot.interval is not None and spot.interval < TOGETHER_INTERVAL
+    ]
 
 
 def _sequence_warnings(spots: Sequence[GroupSpot], red: float | None, margin: float) -> list[SpotWarning]:

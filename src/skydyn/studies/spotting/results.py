@@ -109,6 +109,8 @@ def _group_dict(spot: GroupSpot) -> dict[str, Any]:
         "opening_time": flight.opening_time,
         "opening_altitude": flight.opening_altitude,
         "freefall_drift": math.hypot(*flight.opening),
+        "freefall_heading": flight.freefall_heading,
+        "freefall_turns": [{"height": h, "heading": heading} for h, heading in flight.freefall_turns],
         "reach_margin": spot.reach_margin,
         "reaches": spot.reaches,
         "window": list(spot.window) if spot.window else None,
