@@ -77,21 +77,32 @@ def test_rk4_keeps_its_order_through_the_turns_and_agrees_with_dop853():
     steps = (0.2, 0.1, 0.05)
     for dt in steps:
         s = simulate(_wingsuit(), dt=dt).summary
-        errors.append(math.hypot(s.opening_east - reference.opening_east, s.opening_north - reference.opening_north))
+        errors.append(
+            math.hypot(s.opening_east - reference.opening_east, s.opening_north - reference.opening_north)
+        )
     order = np.polyfit(np.log(steps), np.log(errors), 1)[0]
     assert order > 3.5, (errors, order)
     fine = simulate(_wingsuit(), dt=0.01).summary
     assert fine.deploy_time == pytest.approx(reference.deploy_time, abs=1e-6)
-    assert math.hypot(fine.opening_east - reference.opening_east, fine.opening_north - reference.opening_north) < 1e-3
+    assert (
+        math.hypot(fine.opening_east - reference.opening_east, fine.opening_north - reference.opening_north)
+        < 1e-3
+    )
 
 
 @pytest.mark.parametrize(
     ("turns", "message"),
     [
-        (((2000.0, 0.0), (2500.0, 90.0)), "freefall turn 2 height = 2500 m is outside the valid range (0, 2000) m"),
+        (
+            ((2000.0, 0.0), (2500.0, 90.0)),
+            "freefall turn 2 height = 2500 m is outside the valid range (0, 2000) m",
+        ),
         (((0.0, 0.0),), "freefall turn 1 height = 0 m is outside the valid range (0, 50000] m"),
         (((2000.0, 400.0),), "freefall turn 1 heading = 400 deg is outside the valid range [0, 360] deg"),
-        (((3000.0, 0.0), (2000.0, 90.0), (1000.0, 180.0)), "freefall turns = 3 turns is outside the valid range [0, 2]"),
+        (
+            ((3000.0, 0.0), (2000.0, 90.0), (1000.0, 180.0)),
+            "freefall turns = 3 turns is outside the valid range [0, 2]",
+        ),
         ((3000.0, 0.0), "is not a sequence of (height above ground [m], heading [deg]) pairs"),
     ],
 )
@@ -111,7 +122,18 @@ def test_the_spec_reads_a_plan_with_units_and_refuses_it_without_lift():
 
 
 def test_the_cli_flies_the_plan_and_refuses_it_for_a_jumper_without_lift(capsys):
-    argv = ["simulate", "--jumper", "wingsuit", "--deploy-altitude", "4000ft", "--aircraft-speed", "80kt", "--jump-run", "90", "--json"]
+    argv = [
+        "simulate",
+        "--jumper",
+        "wingsuit",
+        "--deploy-altitude",
+        "4000ft",
+        "--aircraft-speed",
+        "80kt",
+        "--jump-run",
+        "90",
+        "--json",
+    ]
     assert main([*argv, "--freefall-heading", "90", "--freefall-plan", "9000ft 0, 6000ft 270"]) == 0
     planned = json.loads(capsys.readouterr().out)
     assert main([*argv, "--freefall-heading", "90"]) == 0

@@ -298,7 +298,9 @@ def test_a_later_group_that_opens_first_is_taken_flying_back_toward_the_earlier_
     assert gap == pytest.approx(GROUP_SEPARATION, rel=1e-9)  # the interval is the least that holds it
 
 
-@pytest.mark.parametrize("wind", [WindProfile.from_reports([0, 1500, 4500], [4, 9, 16], [230, 250, 265]), CALM])
+@pytest.mark.parametrize(
+    "wind", [WindProfile.from_reports([0, 1500, 4500], [4, 9, 16], [230, 250, 265]), CALM]
+)
 def test_a_wingsuit_flies_its_pattern_and_opens_abeam_its_exit_within_reach(wind):
     # Out to the left of the run, along it, back in: the along leg solved so that the opening lies
     # abeam the exit. A direct simulation of the printed plan from the planned exit opens where the
@@ -376,12 +378,17 @@ def test_a_pattern_kinds_plan_keeps_the_translation_invariance_the_inversion_res
 def test_groups_that_may_leave_together_are_warned_of():
     # A tracker's pattern takes its opening off the line: separation at opening alone lets it
     # follow the freefliers at once, and the plan says that freefall separation is not assessed.
-    plan = plan_spot(parse_load("freefly:2,tracking:1"), WindProfile.constant(20 * KNOT, 270.0), exit_altitude=EXIT)
+    plan = plan_spot(
+        parse_load("freefly:2,tracking:1"), WindProfile.constant(20 * KNOT, 270.0), exit_altitude=EXIT
+    )
     together = [w for w in plan.warnings if w.code == "together"]
     interval = plan.groups[1].interval
     assert interval is not None
     assert (interval < 1.0) == bool(together)
     held = plan_spot(
-        parse_load("freefly:2,tracking:1"), WindProfile.constant(20 * KNOT, 270.0), exit_altitude=EXIT, min_interval=5.0
+        parse_load("freefly:2,tracking:1"),
+        WindProfile.constant(20 * KNOT, 270.0),
+        exit_altitude=EXIT,
+        min_interval=5.0,
     )
     assert not [w for w in held.warnings if w.code == "together"]

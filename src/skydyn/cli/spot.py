@@ -193,9 +193,13 @@ def plan_text(plan: Any, units: str) -> str:
         f"skydyn spot: jump run {plan.jump_run:.0f} deg (aircraft heading {plan.aircraft_heading:.0f} "
         f"deg, ground speed {speed}), exit {length(plan.exit_altitude - plan.ground_altitude)} above "
         f"the ground, offset {length(plan.offset)} right of the target",
-        f"  green light {_along(plan.green_light, units)} the target, red light "
-        f"{_along(plan.red_light, units)} the target (the canopies reach {length(plan.arrival_height)} "
-        f"over it with {length(plan.margin)} to spare)",
+        (
+            f"  green light {_along(plan.green_light, units)} the target, red light "
+            f"{_along(plan.red_light, units)} the target"
+            if plan.green_light is not None and plan.red_light is not None
+            else "  no green or red light: no exit point lets every group reach the target"
+        )
+        + f" (the canopies reach {length(plan.arrival_height)} over it with {length(plan.margin)} to spare)",
         "",
         f"  {'group':<12} {'exit [' + unit + ']':>14} {'after green':>11} {'interval':>8} "
         f"{'opens [' + unit + '] east, north':>24} {'opening alt':>11} {'reach margin':>12}",
@@ -219,6 +223,8 @@ def plan_text(plan: Any, units: str) -> str:
     plans = [(k, spot) for k, spot in enumerate(plan.groups) if spot.flight.freefall_heading is not None]
     for k, spot in plans:
         legs = [f"{spot.flight.freefall_heading:03.0f} deg from exit"]
-        legs += [f"{heading:03.0f} deg below {length(height)}" for height, heading in spot.flight.freefall_turns]
+        legs += [
+            f"{heading:03.0f} deg below {length(height)}" for height, heading in spot.flight.freefall_turns
+        ]
         lines.append(f"  {k + 1} {spot.group.label} flies {', '.join(legs)} (heights above the ground)")
     return "\n".join(lines)

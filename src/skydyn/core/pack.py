@@ -318,14 +318,11 @@ def _pack_horizontal(scenario: Any, jf: NDArray[np.float64], ji: NDArray[np.int6
     ji[L.JI_WIND_START], ji[L.JI_WIND_COUNT] = pool.wind(scenario.wind)
     east, north = aircraft.velocity()
     wind_east, wind_north = scenario.wind.at(scenario.exit_altitude)
-    jf[L.JF_EXIT_EAST_SPEED] = east + wind_east
-    jf[L.JF_EXIT_NORTH_SPEED] = north + wind_north
+    jf[L.JF_EXIT_EAST_SPEED], jf[L.JF_EXIT_NORTH_SPEED] = east + wind_east, north + wind_north
     freefall = steering.freefall_heading if steering.freefall_heading is not None else aircraft.heading
     jf[L.JF_FREEFALL_HEADING] = math.radians(freefall)
-    turns = ((L.JF_FREEFALL_TURN_2, L.JF_FREEFALL_HEADING_2), (L.JF_FREEFALL_TURN_3, L.JF_FREEFALL_HEADING_3))
-    for (height_field, heading_field), (height, heading) in zip(turns, steering.freefall_turns, strict=False):
-        jf[height_field] = height
-        jf[heading_field] = math.radians(heading)
+    for k, (height, heading) in enumerate(steering.freefall_turns):  # the layout's pairs follow each other
+        jf[L.JF_FREEFALL_TURN_2 + 2 * k], jf[L.JF_FREEFALL_HEADING_2 + 2 * k] = height, math.radians(heading)
     jf[L.JF_HEADING] = math.radians(steering.heading)
     jf[L.JF_TARGET_EAST], jf[L.JF_TARGET_NORTH] = scenario.landing_target
     jf[L.JF_DOWNWIND_HEIGHT] = steering.downwind_height

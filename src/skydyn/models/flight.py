@@ -256,7 +256,9 @@ def _freefall_turns(turns: object) -> tuple[tuple[float, float], ...]:
     pairs = []
     above = MAX_TURN_HEIGHT
     for k, (height, heading) in enumerate(rows):
-        low = check_range(f"freefall turn {k + 1} height", height, 0.0, above, "m", low_open=True, high_open=k > 0)
+        low = check_range(
+            f"freefall turn {k + 1} height", height, 0.0, above, "m", low_open=True, high_open=k > 0
+        )
         pairs.append((low, check_range(f"freefall turn {k + 1} heading", heading, 0.0, 360.0, "deg")))
         above = low
     return tuple(pairs)

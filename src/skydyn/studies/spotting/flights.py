@@ -193,7 +193,9 @@ def _scenario(
     turns: tuple[tuple[float, float], ...] = ()
     if split is not None:
         exit_altitude = float(common["exit_altitude"])  # type: ignore[arg-type]
-        freefall_heading, plan = pattern_turns(kind, track, split, exit_altitude - ground - kind.opening_height)
+        freefall_heading, plan = pattern_turns(
+            kind, track, split, exit_altitude - ground - kind.opening_height
+        )
         # The jump's ground is raised to the arrival height: the turns' heights are above it.
         turns = tuple((kind.opening_height - arrival + height, turn) for height, turn in plan)
     steering = Steering(
@@ -305,7 +307,9 @@ def fly_kinds(
             f"the {unique[bad // headings].name} canopy did not reach the arrival height in the time limit"
         )
     return {
-        kind.name: _flight(kind, table[i * headings : (i + 1) * headings], scenarios[i * headings], arrival_height)
+        kind.name: _flight(
+            kind, table[i * headings : (i + 1) * headings], scenarios[i * headings], arrival_height
+        )
         for i, kind in enumerate(unique)
     }
 

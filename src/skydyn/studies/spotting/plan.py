@@ -237,8 +237,9 @@ def _sequence(
                 t = max(t, before.exit_time + dt)
             before = spots[-1]
             t = max(t, before.exit_time + context.min_interval)
-            if windows[k] is not None:  # a group whose window starts further on waits for it
-                t = max(t, (windows[k][0] - start) / context.ground_speed)
+            window = windows[k]
+            if window is not None:  # a group whose window starts further on waits for it
+                t = max(t, (window[0] - start) / context.ground_speed)
             required = separations[0] if before.group.solo and group.solo else separations[1]
             interval = t - before.exit_time
             v = velocity[before.group.kind.name]
