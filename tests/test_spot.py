@@ -317,6 +317,10 @@ def test_a_wingsuit_flies_its_pattern_and_opens_abeam_its_exit_within_reach(wind
     assert wingsuit.reaches and wingsuit.window is not None
     assert plan.green_light is not None and plan.green_light <= wingsuit.exit_distance <= plan.red_light
     assert flight.freefall_heading == pytest.approx((plan.jump_run - 90.0) % 360.0)
+    # Its drawn freefall path runs from the exit to the opening; a belly group's is a straight line.
+    assert flight.freefall_path[0] == pytest.approx((0.0, 0.0), abs=1e-9)
+    assert flight.freefall_path[-1] == pytest.approx(flight.opening, abs=1e-6)
+    assert plan.groups[0].flight.freefall_path == ()
     turns = flight.freefall_turns
     assert turns[-1][1] == pytest.approx((plan.jump_run + 90.0) % 360.0)  # back in toward the run
     opening = wingsuit.group.kind.opening_height

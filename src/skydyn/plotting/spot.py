@@ -50,7 +50,14 @@ def figure_spot(plan: SpotPlan, units: str = "si") -> Figure:
     for k, spot in enumerate(plan.groups):
         color = f"C{k % 10}"
         (ee, en), (oe, on) = spot.exit_point, spot.opening_point
-        ax.plot([scale(ee), scale(oe)], [scale(en), scale(on)], color=color, linestyle=":", linewidth=1)
+        path = spot.flight.freefall_path or ((0.0, 0.0), spot.flight.opening)  # a flying group's pattern
+        ax.plot(
+            [scale(ee + p[0]) for p in path],
+            [scale(en + p[1]) for p in path],
+            color=color,
+            linestyle=":",
+            linewidth=1,
+        )
         ax.plot([scale(ee)], [scale(en)], marker="^", color=color, linestyle="none")
         ax.plot(
             [scale(oe)],

@@ -30,6 +30,7 @@ from ...models.flight import Aircraft, Steering
 from ...models.polar import steady_glide
 from ...models.wind import WindProfile
 from ...scenario import Scenario
+from ...simulation import simulate
 from .groups import GroupKind
 
 __all__ = ["KindFlight", "aircraft_on_track", "convex_hull", "fly_kinds", "unit"]
@@ -119,6 +120,9 @@ class KindFlight:
     """A flying kind's heading from exit [deg true]; None for a kind without lift."""
     freefall_turns: tuple[tuple[float, float], ...] = ()
     """Its flight plan's turns: heights above the ground [m] and the headings below them [deg true]."""
+    freefall_path: tuple[Point, ...] = ()
+    """A flying kind's freefall ground track, less the exit point [m], from exit to the opening
+    (every ``PATH_STEP`` seconds); empty for a kind without lift."""
 
     def reach_margin(self, target_from_opening: Point) -> float:
         """How far inside the footprint a point lies (the opening to it) [m]; negative outside."""
@@ -308,13 +312,32 @@ def fly_kinds(
         )
     return {
         kind.name: _flight(
-            kind, table[i * headings : (i + 1) * headings], scenarios[i * headings], arrival_height
+            kind, table[i * headings : (i + 1) * headings], scenarios[i * headings], arrival_height, dt
         )
         for i, kind in enumerate(unique)
     }
 
 
-def _flight(kind: GroupKind, rows: np.ndarray, scenario: Scenario, arrival: float) -> KindFlight:
+#: The time between the points of a flying kind's freefall path [s].
+PATH_STEP = 2.0
+
+
+def freefall_path(scenario: Scenario, dt: float) -> tuple[Point, ...]:
+    """A jump's ground track from exit to the main's deployment, less the exit point [m]: the
+    series every :data:`PATH_STEP` seconds, and the deployment."""
+    result = simulate(scenario, dt=dt)
+    deploy = result.summary.deploy_time
+    assert deploy is not None  # the kinds' mains open by height
+    every = max(1, round(PATH_STEP / dt))
+    keep = np.flatnonzero(result.time < deploy)[::every]
+    x0, y0 = scenario.exit_position
+    path = [(float(result.east[k]) - x0, float(result.north[k]) - y0) for k in keep]
+    summary = result.summary
+    assert summary.opening_east is not None and summary.opening_north is not None
+    return (*path, (summary.opening_east - x0, summary.opening_north - y0))
+
+
+def _flight(kind: GroupKind, rows: np.ndarray, scenario: Scenario, arrival: float, dt: float) -> KindFlight:
     opening = (float(rows["opening_east"][0]), float(rows["opening_north"][0]))
     arrivals = tuple(
         (float(e) - opening[0], float(n) - opening[1])
@@ -339,4 +362,5 @@ def _flight(kind: GroupKind, rows: np.ndarray, scenario: Scenario, arrival: floa
         freefall_turns=tuple(
             (height + arrival, heading) for height, heading in scenario.steering.freefall_turns
         ),
+        freefall_path=freefall_path(scenario, dt) if kind.flies else (),
     )
