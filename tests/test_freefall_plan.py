@@ -142,3 +142,43 @@ def test_the_cli_flies_the_plan_and_refuses_it_for_a_jumper_without_lift(capsys)
     assert main(["simulate", "--freefall-plan", "9000ft 0"]) == 2
     err = capsys.readouterr().err.strip()
     assert "--freefall-plan" in err and "only a jumper with lift" in err and len(err.splitlines()) == 1
+
+
+@pytest.mark.parametrize(
+    ("plan", "message"),
+    [
+        (
+            "14000ft 0",
+            "freefall_plan height[1] = 14000 ft above ground is outside the valid range (4000, 13500) ft",
+        ),
+        (
+            "9000ft 0, 3000ft 90",
+            "freefall_plan height[2] = 3000 ft above ground is outside the valid range (4000, 13500)",
+        ),
+    ],
+)
+def test_a_turn_outside_the_freefall_is_refused_in_the_users_units(plan, message, capsys):
+    argv = ["simulate", "--jumper", "wingsuit", "--deploy-altitude", "4000ft", "--exit-altitude", "13500ft"]
+    assert main([*argv, "--units", "imperial", "--freefall-plan", plan]) == 2
+    err = capsys.readouterr().err.strip()
+    assert message in err and len(err.splitlines()) == 1
+
+
+def test_the_summary_says_the_plan_it_flew(capsys):
+    argv = ["simulate", "--jumper", "wingsuit", "--deploy-altitude", "4000ft", "--aircraft-speed", "80kt"]
+    assert (
+        main(
+            [
+                *argv,
+                "--jump-run",
+                "90",
+                "--freefall-plan",
+                "9000 ft 270, 6000 ft 180 deg",
+                "--units",
+                "imperial",
+            ]
+        )
+        == 0
+    )
+    text = " ".join(capsys.readouterr().out.split())
+    assert "freefall flight 090° from exit, 270° below 9000 ft, 180° below 6000 ft (above the ground)" in text

@@ -169,6 +169,12 @@ def _horizontal_lines(result: JumpResult, system: str) -> list[str]:
         f"  freefall drift {length(s.freefall_drift)}"
         + ("" if s.canopy_drift is None else f", canopy drift {length(s.canopy_drift)}"),
     ]
+    steering = scenario.steering
+    if scenario.jumper.lift_area > 0.0:  # a lifting jumper's flight plan, as flown
+        first = aircraft.heading if steering.freefall_heading is None else steering.freefall_heading
+        legs = [f"{first:03.0f}° from exit"]
+        legs += [f"{heading:03.0f}° below {length(height)}" for height, heading in steering.freefall_turns]
+        lines.insert(1, f"  freefall flight {', '.join(legs)} (above the ground)")
     for label, east, north in (
         ("opening", s.opening_east, s.opening_north),
         ("landing" if s.landing_east is not None else "end", s.final_east, s.final_north),

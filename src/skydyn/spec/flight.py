@@ -11,6 +11,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 import math
+import re
 from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -27,6 +28,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "canopy_polar",
+    "check_freefall_plan",
     "flying_jumper",
     "forecast_temperature_offset",
     "horizontal",
@@ -254,7 +256,7 @@ def parse_drag_schedule(text: str) -> DragSchedule:
     by, transition = words[0], words[1] if len(words) == 2 else "linear"
     rows = []
     for k, entry in enumerate(body.split(",")):
-        parts = entry.split()
+        parts = _pair(entry)
         if len(parts) != 2:
             raise ParameterError(
                 f"drag_schedule row {k} = {entry.strip()!r} is not 'TIME_OR_HEIGHT DRAG_AREA'"
@@ -266,6 +268,17 @@ def parse_drag_schedule(text: str) -> DragSchedule:
     return DragSchedule(by, tuple(rows), transition)
 
 
+#: A number, then a unit that may follow it after a space (``9000 ft``, ``9000ft``, ``90``).
+_QUANTITY = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?(?:\s*[^\d\s.+-][^\s]*)?")
+
+
+def _pair(entry: str) -> list[str]:
+    """A row's quantities as typed: ``"9000 ft 270"`` -> ``["9000 ft", "270"]``."""
+    text = entry.strip()
+    found = [m.group(0) for m in _QUANTITY.finditer(text)]
+    return found if "".join(found).replace(" ", "") == text.replace(" ", "") else text.split()
+
+
 def parse_freefall_plan(text: str) -> tuple[tuple[float, float], ...]:
     """A freefall flight plan's turns from text: ``"9000ft 90, 6000ft 0"``, each a height above
     ground [m] and the heading flown below it [deg true], either with a unit."""
@@ -273,7 +286,7 @@ def parse_freefall_plan(text: str) -> tuple[tuple[float, float], ...]:
 
     turns = []
     for k, entry in enumerate(str(text).split(",")):
-        parts = entry.split()
+        parts = _pair(entry)
         if len(parts) != 2:
             raise ParameterError(
                 f"freefall_plan turn {k + 1} = {entry.strip()!r} is not 'HEIGHT HEADING'; give e.g. "
@@ -283,6 +296,22 @@ def parse_freefall_plan(text: str) -> tuple[tuple[float, float], ...]:
         heading = parse_quantity(f"freefall_plan heading[{k + 1}]", parts[1], "angle")
         turns.append((height, heading))
     return tuple(turns)
+
+
+def check_freefall_plan(spec: JumpSpec, exit_msl: float) -> None:
+    """Raise if a freefall turn is not between the main's deployment and the exit (heights above
+    ground): a turn outside them is never flown."""
+    if spec.freefall_plan is None:
+        return
+    top = exit_msl - spec.ground_altitude
+    low = spec._msl(spec.deploy_altitude) - spec.ground_altitude if spec.canopy else 0.0
+    for k, (height, _) in enumerate(parse_freefall_plan(spec.freefall_plan or "")):
+        if not low < height < top:
+            raise ParameterError(
+                f"freefall_plan height[{k + 1}] = {height:g} m above ground is outside the valid range "
+                f"({low:g}, {top:g}) m above ground: a turn is flown between the exit and the main's "
+                "deployment"
+            )
 
 
 def canopy_polar(spec: JumpSpec) -> Polar:

@@ -28,7 +28,7 @@ from .fields import (
     TOTAL_MALFUNCTION_DRAG_AREA,
     JumpFields,
 )
-from .flight import flying_jumper, forecast_temperature_offset, horizontal, main_canopy
+from .flight import check_freefall_plan, flying_jumper, forecast_temperature_offset, horizontal, main_canopy
 
 __all__ = ["MAX_PLANET_RADIUS", "USPA_MINIMUM_OPENING", "JumpSpec"]
 
@@ -306,6 +306,7 @@ class JumpSpec(JumpFields):
                 )
         if self.cutaway_altitude is not None and self.canopy:
             self._check_cutaway(ref, ground)
+        check_freefall_plan(self, exit_msl)
 
     def _check_cutaway(self, ref: str, ground: float) -> None:
         """Raise if the cutaway is not below the main's deployment and above the ground."""
