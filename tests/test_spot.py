@@ -41,6 +41,23 @@ def _forward_speed(kind_name: str, altitude: float) -> float:
     return steady_glide(kind.jumper.mass * GRAVITY, rho, main.lift_area, main.drag_area).forward_speed
 
 
+def _kind_jump(kind, aircraft, steering, wind=CALM, exit_position=(0.0, 0.0)):
+    """The summary of one jump of a group kind from ``exit_position``, target at the origin."""
+    return simulate(
+        Scenario(
+            jumper=kind.jumper,
+            canopies=kind.canopies(0.0),
+            exit_altitude=EXIT,
+            gravity=GRAVITY,
+            wind=wind,
+            aircraft=aircraft,
+            steering=steering,
+            exit_position=exit_position,
+            target=(0.0, 0.0),
+        )
+    ).summary
+
+
 @pytest.mark.parametrize("count", [1, 3])
 def test_exit_interval_is_separation_over_relative_ground_speed(count):
     # A uniform 10 m/s wind from the west and a run into it: V = airspeed - 10, and the canopy
@@ -88,16 +105,7 @@ def test_calm_opening_is_below_the_exit_plus_the_throw():
     # The same jump simulated on its own opens at the same point.
     kind = GROUP_KINDS["belly"]
     aircraft, _ = aircraft_on_track(80 * KNOT, 90.0, (0.0, 0.0))
-    alone = simulate(
-        Scenario(
-            jumper=kind.jumper,
-            canopies=kind.canopies(0.0),
-            exit_altitude=EXIT,
-            gravity=GRAVITY,
-            aircraft=aircraft,
-            steering=Steering(mode="heading", heading=90.0),
-        )
-    ).summary
+    alone = _kind_jump(kind, aircraft, Steering(mode="heading", heading=90.0))
     assert alone.opening_east == pytest.approx(throw, rel=1e-12)
     assert alone.opening_north == pytest.approx(0.0, abs=1e-9)
     # The field's estimates: 150 m below 120 kt (HALO/HARP training), 4 s of ground speed
@@ -123,19 +131,7 @@ def test_shifting_the_exit_along_the_run_shifts_every_point_by_the_same_vector(w
     d = unit(260.0)
 
     def jump(s):
-        return simulate(
-            Scenario(
-                jumper=kind.jumper,
-                canopies=kind.canopies(0.0),
-                exit_altitude=EXIT,
-                gravity=GRAVITY,
-                wind=wind,
-                aircraft=aircraft,
-                steering=Steering(mode="heading", heading=30.0),
-                exit_position=(s * d[0], s * d[1]),
-                target=(0.0, 0.0),
-            )
-        ).summary
+        return _kind_jump(kind, aircraft, Steering(mode="heading", heading=30.0), wind, (s * d[0], s * d[1]))
 
     base, moved = jump(0.0), jump(1234.5)
     for name, axis in (("opening", 0), ("landing", 1)):
@@ -259,19 +255,7 @@ def test_the_planned_opening_points_are_where_a_jump_from_the_planned_exit_opens
     aircraft, _ = aircraft_on_track(80 * KNOT, plan.jump_run, wind.at(EXIT))
     for spot in plan.groups:
         kind = spot.group.kind
-        summary = simulate(
-            Scenario(
-                jumper=kind.jumper,
-                canopies=kind.canopies(0.0),
-                exit_altitude=EXIT,
-                gravity=GRAVITY,
-                wind=wind,
-                aircraft=aircraft,
-                steering=Steering(mode="target"),
-                exit_position=spot.exit_point,
-                target=(0.0, 0.0),
-            )
-        ).summary
+        summary = _kind_jump(kind, aircraft, Steering(mode="target"), wind, spot.exit_point)
         assert summary.opening_east == pytest.approx(spot.opening_point[0], abs=1e-6)
         assert summary.opening_north == pytest.approx(spot.opening_point[1], abs=1e-6)
         # Flown to the target, a canopy the plan says reaches it lands near it.
@@ -329,21 +313,10 @@ def test_a_wingsuit_flies_its_pattern_and_opens_abeam_its_exit_within_reach(wind
     assert out == pytest.approx(turns[-1][0] - opening, rel=1e-9)
     aircraft, _ = aircraft_on_track(80 * KNOT, plan.jump_run, wind.at(EXIT))
     kind = wingsuit.group.kind
-    summary = simulate(
-        Scenario(
-            jumper=kind.jumper,
-            canopies=kind.canopies(0.0),
-            exit_altitude=EXIT,
-            gravity=GRAVITY,
-            wind=wind,
-            aircraft=aircraft,
-            steering=Steering(
-                mode="target", freefall_heading=flight.freefall_heading, freefall_turns=flight.freefall_turns
-            ),
-            exit_position=wingsuit.exit_point,
-            target=(0.0, 0.0),
-        )
-    ).summary
+    plan_flown = Steering(
+        mode="target", freefall_heading=flight.freefall_heading, freefall_turns=flight.freefall_turns
+    )
+    summary = _kind_jump(kind, aircraft, plan_flown, wind, wingsuit.exit_point)
     assert summary.opening_east == pytest.approx(wingsuit.opening_point[0], abs=1e-6)
     assert summary.opening_north == pytest.approx(wingsuit.opening_point[1], abs=1e-6)
     assert math.hypot(summary.landing_east, summary.landing_north) < 100.0
@@ -358,19 +331,8 @@ def test_a_pattern_kinds_plan_keeps_the_translation_invariance_the_inversion_res
     turns = tuple((kind.opening_height + h, t) for h, t in turns)
 
     def jump(s):
-        return simulate(
-            Scenario(
-                jumper=kind.jumper,
-                canopies=kind.canopies(0.0),
-                exit_altitude=EXIT,
-                gravity=GRAVITY,
-                wind=wind,
-                aircraft=aircraft,
-                steering=Steering(mode="heading", freefall_heading=heading, freefall_turns=turns),
-                exit_position=(s * d[0], s * d[1]),
-                target=(0.0, 0.0),
-            )
-        ).summary
+        steering = Steering(mode="heading", freefall_heading=heading, freefall_turns=turns)
+        return _kind_jump(kind, aircraft, steering, wind, (s * d[0], s * d[1]))
 
     base, moved = jump(0.0), jump(-2345.6)
     for name in ("opening", "landing"):

@@ -16,51 +16,12 @@ from typing import Any
 
 import numpy as np
 
-from . import (
-    air,
-    airspeed,
-    bookkeeping,
-    drag,
-    drivers,
-    events,
-    flight,
-    flightplan,
-    gravity,
-    hooks,
-    jump,
-    layout,
-    maxima,
-    phases,
-    rhs,
-    rk4,
-    schedule,
-    segment,
-    triggers,
-)
+from . import layout
 from .jit import python_function
+from .modules import core_modules
 from .run import IntegrationError
 
-_MODULES = (
-    layout,
-    hooks,
-    air,
-    airspeed,
-    gravity,
-    drag,
-    triggers,
-    schedule,
-    flight,
-    rhs,
-    rk4,
-    events,
-    maxima,
-    phases,
-    flightplan,
-    bookkeeping,
-    segment,
-    jump,
-    drivers,
-)
+_MODULES = core_modules()
 
 
 def _is_core_function(value: Any) -> bool:

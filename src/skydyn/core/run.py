@@ -100,45 +100,15 @@ def core_functions(scenario: Any) -> Any:
     if compilable(scenario):
         from types import SimpleNamespace
 
-        from . import (
-            air,
-            airspeed,
-            bookkeeping,
-            drag,
-            drivers,
-            events,
-            flight,
-            flightplan,
-            jump,
-            maxima,
-            phases,
-            rhs,
-            rk4,
-            schedule,
-            segment,
-        )
         from .jit import compile_core
+        from .modules import core_modules
 
         compile_core()
-
-        modules = (
-            air,
-            airspeed,
-            drag,
-            flight,
-            flightplan,
-            rhs,
-            rk4,
-            schedule,
-            events,
-            maxima,
-            phases,
-            bookkeeping,
-            segment,
-            jump,
-            drivers,
-        )
-        return SimpleNamespace(**{k: v for module in modules for k, v in vars(module).items()})
+        namespace: dict[str, Any] = {}
+        for module in core_modules():  # the first binding of a name counts, as in the interpreted core
+            for name, value in vars(module).items():
+                namespace.setdefault(name, value)
+        return SimpleNamespace(**namespace)
     from .interpreted import interpreted_core
 
     return interpreted_core(scenario)
