@@ -460,8 +460,9 @@ def main() -> None:
         Path(args.markdown).write_text("\n".join(lines) + "\n", encoding="utf-8")
     print(
         textwrap.dedent("""
-        Targets on a 2-core machine: one jump >= 14x the plain Python loop; >= 30 M steps/s for 10^5
-        jumps on two cores; a cold 'skydyn simulate --json' <= 0.5 s; <= 300 MB peak for 10^5 jumps.""")
+        Targets on a 2-core machine: series mode <= 2 ms; one jump >= 14x the plain Python loop;
+        10^5 jumps from a spec on two cores >= 14 M steps/s exact and >= 30 M interpolated; a cold
+        'skydyn simulate --json' <= 0.5 s; <= 200 MB peak for a 10^5-sample Monte Carlo.""")
     )
 
 
