@@ -182,3 +182,43 @@ def test_the_summary_says_the_plan_it_flew(capsys):
     )
     text = " ".join(capsys.readouterr().out.split())
     assert "freefall flight 090° from exit, 270° below 9000 ft, 180° below 6000 ft (above the ground)" in text
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        (
+            "3000 90, 4000 0",
+            "freefall_plan height[2] = 4000 m above ground is outside the valid range (0, 3000) m",
+        ),
+        ("3000 400", "freefall_plan heading[1] = 400 deg is outside the valid range [0, 360] deg"),
+        ("3000 0, 2000 90, 1000 180", "has 3 turns: outside the valid range [1, 2] turns"),
+    ],
+)
+def test_the_spec_names_its_own_field_in_a_bad_plan(text, message):
+    with pytest.raises(ParameterError) as error:
+        parse_freefall_plan(text)
+    assert message in str(error.value) and "\n" not in str(error.value)
+
+
+def test_a_reversal_turns_left_whichever_way_the_jump_points():
+    # A turn onto the heading dead behind: its side is the rule's (left), not rounding's, so the
+    # jump rotated by any angle is the same jump rotated.
+    def opening(run):
+        scenario = Scenario(
+            jumper=Jumper.flying(77.5, 2.0, AURA_5, 0.45),
+            canopies=(Canopy(area=20.0, drag_coefficient=1.0, deploy_altitude=1000.0),),
+            exit_altitude=4000.0,
+            aircraft=Aircraft(40.0, run),
+            steering=Steering(
+                mode="heading", freefall_heading=run, freefall_turns=((3000.0, (run + 180.0) % 360.0),)
+            ),
+        )
+        s = simulate(scenario).summary
+        d = (math.sin(math.radians(run)), math.cos(math.radians(run)))
+        return s.opening_east * d[0] + s.opening_north * d[1], s.opening_east * d[1] - s.opening_north * d[0]
+
+    first = opening(0.0)
+    assert first[1] < -100.0  # across the run [m], > 0 to its right: the turn's circle lies left
+    for run in (45.0, 90.0, 180.0, 270.0, 333.3):
+        assert opening(run) == pytest.approx(first, abs=1e-6)

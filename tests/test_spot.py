@@ -358,3 +358,25 @@ def test_groups_that_may_leave_together_are_warned_of():
         min_interval=5.0,
     )
     assert not [w for w in held.warnings if w.code == "together"]
+
+
+def test_in_calm_air_a_rotated_jump_run_rotates_the_plan_and_changes_nothing_else():
+    # Calm air has no direction: the flying groups' plans, openings and reach turn with the run.
+    # (A reversal's side once came from rounding errors, and a run of 90 deg flew another plan.)
+    plans = {
+        run: plan_spot(parse_load("belly:1,tracking:1,wingsuit:1"), CALM, exit_altitude=EXIT, jump_run=run)
+        for run in (0.0, 45.0, 90.0, 180.0, 270.0)
+    }
+
+    def frame(spot, run):  # the opening along and across the run [m]
+        d = unit(run)
+        e, n = spot.flight.opening
+        return e * d[0] + n * d[1], e * d[1] - n * d[0]
+
+    for run, plan in plans.items():
+        for spot, first in zip(plan.groups, plans[0.0].groups, strict=True):
+            assert frame(spot, run) == pytest.approx(frame(first, 0.0), abs=1e-6)
+            assert [h for h, _ in spot.flight.freefall_turns] == pytest.approx(
+                [h for h, _ in first.flight.freefall_turns], abs=1e-9
+            )
+            assert spot.reach_margin == pytest.approx(first.reach_margin, abs=1e-6)

@@ -20,7 +20,8 @@ turn). The reference heading is the direction of the horizontal relative wind pl
 the commanded heading, so that a canopy opening in a vertical relative wind is pulled forward
 along its command, and a canopy flying its command has ``d`` exactly along its track. The bank
 follows the heading error ``e`` (command less reference): ``phi = phi_max tanh(e / 15°)`` —
-smooth, so RK4 keeps its order through turns. A steady coordinated turn is then flown at
+smooth, so RK4 keeps its order through turns. A command dead behind (within 1e-6 rad) turns
+left: its side would otherwise be the sign of rounding errors. A steady coordinated turn is then flown at
 ``tan(phi) = omega V / g``, and its descent rate rises as ``1/sqrt(cos phi)``, as a canopy's
 does (the dropzone.com Skydiving Handbook, ch. 6).
 """
@@ -42,6 +43,10 @@ from .schedule import schedule_factor
 REFERENCE_NUDGE = 1.0
 #: The heading error at which the bank is tanh(1) = 76 % of its largest [rad] (15°).
 BANK_ERROR_SCALE = math.radians(15.0)
+#: A command within this angle of dead behind is a reversal, turned to the left [rad]. Exactly
+#: behind, the heading error's sign is the sign of a cross product of rounding errors (1e-16): the
+#: turn's side, and where it takes the jumper, would change with a rotation of the whole jump.
+REVERSAL_TOLERANCE = 1e-6
 #: The distance from the target within which a canopy steering to it faces the wind [m].
 TARGET_RADIUS = 20.0
 #: A gliding canopy's angle of attack on its trim path [rad] (6°, within the 4-10° of parafoils
@@ -146,6 +151,8 @@ def lift_direction(re, rn, v, de, dn, ce, cn, bank):
     """The lift's unit vector (east, north, up) for relative velocity (re, rn, -v), reference
     heading (de, dn) and command (ce, cn)."""
     error = math.atan2(dn * ce - de * cn, de * ce + dn * cn)  # > 0: the command is to the right
+    if error > math.pi - REVERSAL_TOLERANCE:
+        error = -error  # a command dead behind turns left, not the way round-off leans
     phi = bank * math.tanh(error / BANK_ERROR_SCALE)
     cp, sp = math.cos(phi), math.sin(phi)
     se, sn, su = cp * dn, -cp * de, -sp  # the span, right wing down by phi

@@ -87,7 +87,10 @@ class Steering:
         ground [m] and the heading flown below it [deg true], heights descending. A wingsuit's
         pattern beside the jump run, say: out from the run, back along it, in toward it
         (Gerdes & Weiss, "Wingsuit Progression Part Three", *Parachutist*, August 2018). Each turn
-        is flown by banking the lift, as a canopy's (``bank``). Default none: one heading.
+        is flown by banking the lift, as a canopy's (``bank``); a turn dead behind the heading
+        flown turns left. Turns are the jumper's while its lift lasts: below an open ram-air main,
+        the canopy's steering flies instead (a ``JumpSpec`` refuses turns outside the freefall).
+        Default none: one heading.
     bank : float
         The largest bank angle turns are flown at [deg], in [0, 70]. Default 30°: a moderate
         canopy turn (about 30°/s at 10 m/s airspeed).

@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING, Any
 
 from ..checks import ParameterError, check_range
 from ..models.bodies import Canopy, Jumper
-from ..models.flight import MAX_BANK, Aircraft, Steering, span_bank
+from ..models.flight import MAX_BANK, MAX_FREEFALL_TURNS, Aircraft, Steering, span_bank
 from ..models.polar import SPORT_RAM_AIR, Polar, steady_turn, turn_at_rate
 from ..models.schedule import DragSchedule
 from ..models.wind import CALM, MAX_WIND_SPEED, WindProfile, into_mean_wind
@@ -284,7 +284,7 @@ def parse_freefall_plan(text: str) -> tuple[tuple[float, float], ...]:
     ground [m] and the heading flown below it [deg true], either with a unit."""
     from ..io.units import parse_quantity
 
-    turns = []
+    turns: list[tuple[float, float]] = []
     for k, entry in enumerate(str(text).split(",")):
         parts = _pair(entry)
         if len(parts) != 2:
@@ -294,13 +294,25 @@ def parse_freefall_plan(text: str) -> tuple[tuple[float, float], ...]:
             )
         height = parse_quantity(f"freefall_plan height[{k + 1}]", parts[0], "length")
         heading = parse_quantity(f"freefall_plan heading[{k + 1}]", parts[1], "angle")
+        check_range(f"freefall_plan heading[{k + 1}]", heading, 0.0, 360.0, "deg")
+        if turns and height >= turns[-1][0]:
+            raise ParameterError(
+                f"freefall_plan height[{k + 1}] = {height:g} m above ground is outside the valid range "
+                f"(0, {turns[-1][0]:g}) m above ground: each turn is below the one before"
+            )
         turns.append((height, heading))
+    if len(turns) > MAX_FREEFALL_TURNS:
+        raise ParameterError(
+            f"freefall_plan = {text!r} has {len(turns)} turns: outside the valid range [1, "
+            f"{MAX_FREEFALL_TURNS}] turns"
+        )
     return tuple(turns)
 
 
 def check_freefall_plan(spec: JumpSpec, exit_msl: float) -> None:
     """Raise if a freefall turn is not between the main's deployment and the exit (heights above
-    ground): a turn outside them is never flown."""
+    ground): above the exit it is never flown, and below the deployment it is the canopy's to fly
+    (a ram-air main's steering takes over; under a drag canopy the jumper's lift fades out)."""
     if spec.freefall_plan is None:
         return
     top = exit_msl - spec.ground_altitude

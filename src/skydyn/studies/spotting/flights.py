@@ -172,7 +172,7 @@ def pattern_turns(
 
     Out on the kind's heading offset from the run, along it (back if ``split`` > 0, forward if < 0)
     for ``|split|`` of the ``freefall`` height [m] between exit and opening, then back in toward the
-    run, the out and in legs sharing the rest equally so that they about cancel across the run.
+    run, the out and in legs sharing the rest equally (the turns' circles leave it on the out leg's side).
     """
     out = (track + kind.heading_offset) % 360.0
     back_in = (out + 180.0) % 360.0
@@ -227,10 +227,11 @@ def solve_split(
     exit (its opening's offset along the run nearest zero).
 
     One batch of jumps over :data:`PATTERN_SPLITS`, then one at the linear interpolation between
-    the two splits of one sign that bracket a zero offset; the best of them. Near a zero split the
-    two turns make a reversal, flown left or right as the along leg is back or forward: a turning
-    circle's diameter (several hundred metres for a tracker) the offset jumps by, and the zero may
-    lie in that gap.
+    the two neighbouring splits that bracket a zero offset on one side of the gap; the best of
+    them. Near a zero split the two turns make a reversal: to the left (two left turns) with the
+    along leg back or of no length, to the right with it forward. The offset jumps by about a
+    turning circle's diameter (several hundred metres for a tracker) between a split just below
+    zero and zero, and the zero offset may lie in that gap.
     """
 
     def along(splits: Sequence[float]) -> np.ndarray:
@@ -246,7 +247,7 @@ def solve_split(
     for k in range(len(PATTERN_SPLITS) - 1):
         a, b = offsets[k], offsets[k + 1]
         x0, x1 = PATTERN_SPLITS[k], PATTERN_SPLITS[k + 1]
-        if (a >= 0.0) != (b >= 0.0) and x0 * x1 > 0.0:
+        if (a >= 0.0) != (b >= 0.0) and (x0 >= 0.0 or x1 < 0.0):
             root = float(x0 + (x1 - x0) * a / (a - b))
             splits.append(root)
             offsets.append(float(along([root])[0]))

@@ -18,9 +18,9 @@ each kind's flight relative to its exit (:mod:`.flights`), everything else is ve
   difference of their opening offsets and times. A relative speed V - v under 15 m/s is warned
   of; at or below 5 m/s no separation is usable (sf-jumprun's limits, FLIGHT-REFERENCE.md §1).
 
-The first group exits at the green light, the others one interval after the one before; a group
-whose window starts further along the run (a wingsuit flying its pattern back along it) waits for
-its window's start.
+The first group exits at the green light, the others one interval after the one before. Without
+a common window the first group exits at its own window's start, and a group whose window starts
+further along the run waits for it.
 """
 
 from __future__ import annotations
