@@ -283,9 +283,10 @@ def test_a_later_group_that_opens_first_is_taken_flying_back_toward_the_earlier_
 
 
 @pytest.mark.parametrize(
-    "wind", [WindProfile.from_reports([0, 1500, 4500], [4, 9, 16], [230, 250, 265]), CALM]
+    ("wind", "abeam"),
+    [(WindProfile.from_reports([0, 1500, 4500], [4, 9, 16], [230, 250, 265]), 150.0), (CALM, 400.0)],
 )
-def test_a_wingsuit_flies_its_pattern_and_opens_abeam_its_exit_within_reach(wind):
+def test_a_wingsuit_flies_its_pattern_and_opens_abeam_its_exit_within_reach(wind, abeam):
     # Out to the left of the run, along it, back in: the along leg solved so that the opening lies
     # abeam the exit. A direct simulation of the printed plan from the planned exit opens where the
     # plan says, and its canopy flown to the target lands on it.
@@ -294,12 +295,15 @@ def test_a_wingsuit_flies_its_pattern_and_opens_abeam_its_exit_within_reach(wind
     flight = wingsuit.flight
     d = unit(plan.jump_run)
     along = flight.opening[0] * d[0] + flight.opening[1] * d[1]
-    # Abeam to within a turning circle: in calm air the along leg's shortest plan (two turns at one
-    # height, a reversal) opens 259 m back along the run, and a shorter one would reverse the other
-    # way and open 1.08 km forward; in the wind the interpolated split puts it within 150 m.
-    assert abs(along) < 300.0
+    # Abeam to within a turning circle: in calm air the shortest along leg back (8 % of the height)
+    # opens 361 m back along the run, and the shortest forward one over a kilometre forward (the
+    # turns switch sides between them); in the wind the interpolated split is within 150 m.
+    assert abs(along) < abeam
     assert wingsuit.reaches and wingsuit.window is not None
-    assert plan.green_light is not None and plan.green_light <= wingsuit.exit_distance <= plan.red_light
+    assert wingsuit.window[0] <= wingsuit.exit_distance <= wingsuit.window[1]
+    # Past the red light (a long interval for separation at its late opening), the plan says so.
+    past = plan.red_light is not None and wingsuit.exit_distance > plan.red_light
+    assert past == any(w.code == "after_red_light" and w.group == 1 for w in plan.warnings)
     assert flight.freefall_heading == pytest.approx((plan.jump_run - 90.0) % 360.0)
     # Its drawn freefall path runs from the exit to the opening; a belly group's is a straight line.
     assert flight.freefall_path[0] == pytest.approx((0.0, 0.0), abs=1e-9)
@@ -380,3 +384,17 @@ def test_in_calm_air_a_rotated_jump_run_rotates_the_plan_and_changes_nothing_els
                 [h for h, _ in first.flight.freefall_turns], abs=1e-9
             )
             assert spot.reach_margin == pytest.approx(first.reach_margin, abs=1e-6)
+
+
+def test_the_right_side_pattern_is_the_left_ones_mirror_image_in_calm_air():
+    load = parse_load("tracking:1,wingsuit:1")
+    left = plan_spot(load, CALM, exit_altitude=EXIT, jump_run=0.0)
+    right = plan_spot(load, CALM, exit_altitude=EXIT, jump_run=0.0, flying_side="right")
+    assert right.to_dict()["flying_side"] == "right"
+    for a, b in zip(left.groups, right.groups, strict=True):
+        # The run points north: across it is east. Mirrored: the same along, the opposite across.
+        assert b.flight.opening == pytest.approx((-a.flight.opening[0], a.flight.opening[1]), abs=1e-6)
+        assert b.flight.freefall_heading == pytest.approx(360.0 - a.flight.freefall_heading)
+        assert b.reach_margin == pytest.approx(a.reach_margin, abs=1e-6)
+    with pytest.raises(ParameterError, match="flying side = 'up' is not 'left' or 'right'"):
+        plan_spot(load, CALM, exit_altitude=EXIT, flying_side="up")

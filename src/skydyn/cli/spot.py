@@ -73,6 +73,13 @@ def add_parser(subparsers: Any) -> None:
     jump.add_argument("--margin", metavar="DIST", help="how far inside its reach the target must be (100 m)")
     jump.add_argument("--arrival-height", metavar="ALT", help="height over the target to reach (1000 ft)")
     jump.add_argument("--min-interval", metavar="TIME", help="least time between exits (default 0 s)")
+    jump.add_argument(
+        "--flying-side",
+        choices=("left", "right"),
+        default="left",
+        help="the side of the run tracking and wingsuit groups fly their pattern on (default left, a "
+        "left-door aircraft's)",
+    )
     output = parser.add_argument_group("output")
     add_units_option(output)
     output.add_argument("--json", action="store_true", help="print the plan as one JSON object (SI)")
@@ -156,6 +163,7 @@ def run(args: argparse.Namespace) -> int:
         jump_run=jump_run,
         offset=_quantity(args, "offset", "length") or 0.0,
         atmosphere=air,
+        flying_side=args.flying_side,
         **options,
     )
     for warning in plan.warnings:

@@ -17,6 +17,7 @@ leg's entry: FLIGHT-REFERENCE.md §2), run as jumps whose ground is raised to th
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -160,8 +161,9 @@ def line_window(polygon: Sequence[Point], start: Point, direction: Point, margin
 
 
 #: The along leg's signed share of the freefall height tried for a pattern kind (> 0: flown back
-#: along the run, < 0: forward along it): the out and in legs share the rest equally.
-PATTERN_SPLITS = tuple(float(x) for x in np.linspace(-0.9, 0.9, 13))
+#: along the run, < 0: forward along it): the out and in legs share the rest equally. No share is
+#: zero: with no along leg the two turns make one reversal, whose side nothing in the plan sets.
+PATTERN_SPLITS = tuple(float(x) for x in np.linspace(-0.9, 0.9, 12))
 
 
 def pattern_turns(
@@ -173,14 +175,14 @@ def pattern_turns(
     Out on the kind's heading offset from the run, along it (back if ``split`` > 0, forward if < 0)
     for ``|split|`` of the ``freefall`` height [m] between exit and opening, then back in toward the
     run, the out and in legs sharing the rest equally (the turns' circles leave it on the out leg's side).
+    ``split`` is in (-1, 0) or (0, 1).
     """
+    if not 0.0 < abs(split) < 1.0:
+        raise ParameterError(f"pattern split = {split:g} is outside the valid range (-1, 0) or (0, 1)")
     out = (track + kind.heading_offset) % 360.0
     back_in = (out + 180.0) % 360.0
-    share = abs(split)
-    if share < 1e-6:
-        return out, ((0.5 * freefall, back_in),)
     along = (track + (180.0 if split > 0.0 else 0.0)) % 360.0
-    leg = 0.5 * (1.0 - share)
+    leg = 0.5 * (1.0 - abs(split))
     return out, (((1.0 - leg) * freefall, along), (leg * freefall, back_in))
 
 
@@ -227,11 +229,10 @@ def solve_split(
     exit (its opening's offset along the run nearest zero).
 
     One batch of jumps over :data:`PATTERN_SPLITS`, then one at the linear interpolation between
-    the two neighbouring splits that bracket a zero offset on one side of the gap; the best of
-    them. Near a zero split the two turns make a reversal: to the left (two left turns) with the
-    along leg back or of no length, to the right with it forward. The offset jumps by about a
-    turning circle's diameter (several hundred metres for a tracker) between a split just below
-    zero and zero, and the zero offset may lie in that gap.
+    the two neighbouring splits of one sign that bracket a zero offset; the best of them. Between
+    the smallest splits of either sign the plan's two turns switch from one side to the other (a
+    short along leg forward or back), and the offset jumps by about a turning circle's diameter
+    (several hundred metres for a tracker): the zero offset may lie in that gap.
     """
 
     def along(splits: Sequence[float]) -> np.ndarray:
@@ -247,7 +248,7 @@ def solve_split(
     for k in range(len(PATTERN_SPLITS) - 1):
         a, b = offsets[k], offsets[k + 1]
         x0, x1 = PATTERN_SPLITS[k], PATTERN_SPLITS[k + 1]
-        if (a >= 0.0) != (b >= 0.0) and (x0 >= 0.0 or x1 < 0.0):
+        if (a >= 0.0) != (b >= 0.0) and x0 * x1 > 0.0:
             root = float(x0 + (x1 - x0) * a / (a - b))
             splits.append(root)
             offsets.append(float(along([root])[0]))
@@ -268,14 +269,24 @@ def fly_kinds(
     headings: int = 16,
     dt: float = 0.05,
     density: str = "exact",
+    side: str = "left",
 ) -> dict[str, KindFlight]:
     """Each kind's :class:`KindFlight`, from one batch of ``headings`` jumps per kind.
 
     ``exit_altitude`` and ``ground_altitude`` [m MSL]; ``track`` the jump run's ground track [deg];
     ``arrival_height`` [m above ground] where the canopy flights end. ``density`` is the engine's
     (``"interpolated"``: about twice as fast, to 1e-9 relative; :func:`skydyn.engine.simulate_table`).
+    ``side`` is the side of the run pattern kinds fly on: ``"left"`` (their own heading offset) or
+    ``"right"`` (its mirror image).
     """
-    unique = list({kind.name: kind for kind in kinds}.values())
+    if side not in ("left", "right"):
+        raise ParameterError(f"flying side = {side!r} is not 'left' or 'right'")
+    unique = [
+        dataclasses.replace(kind, heading_offset=-kind.heading_offset)
+        if side == "right" and kind.pattern
+        else kind
+        for kind in {kind.name: kind for kind in kinds}.values()
+    ]
     for kind in unique:
         if kind.opening_height <= arrival_height:
             raise ParameterError(

@@ -70,6 +70,7 @@ def plan_spot(
     headings: int = 16,
     dt: float = 0.05,
     density: str = "exact",
+    flying_side: str = "left",
 ) -> SpotPlan:
     """The spot of a load of ``groups`` (in exit order) in ``wind``.
 
@@ -107,6 +108,9 @@ def plan_spot(
     density : {"exact", "interpolated"}
         The engine's air density: the atmosphere's formula, or cells fitted to it within 1e-10
         relative, about twice as fast (:func:`skydyn.engine.simulate_table`).
+    flying_side : {"left", "right"}
+        The side of the run tracking and wingsuit groups fly their pattern on; default left, a
+        left-door aircraft's (:mod:`.flights`).
     """
     if not groups:
         raise ParameterError("groups: the load is empty; give at least one group, e.g. belly:1")
@@ -135,6 +139,7 @@ def plan_spot(
         headings=headings,
         dt=dt,
         density=density,
+        side=flying_side,
     )
     context = _Context(track, offset, margin, ground_speed, min_interval)
     windows = [context.window(flights[g.kind.name]) for g in groups]
@@ -173,6 +178,7 @@ def plan_spot(
         ground_altitude=ground_altitude,
         margin=margin,
         arrival_height=arrival_height,
+        flying_side=flying_side,
     )
 
 
@@ -310,6 +316,17 @@ def _sequence_warnings(spots: Sequence[GroupSpot], red: float | None, margin: fl
                         k,
                     )
                 )
+        if spot.reaches and red is not None and spot.exit_distance > red + 1e-9:
+            warnings.append(
+                SpotWarning(
+                    "after_red_light",
+                    f"{name}: exits {spot.exit_distance - red:.0f} m past the red light, from where "
+                    f"its own canopy still reaches the target ({spot.reach_margin:.0f} m margin), though "
+                    "not every group's would; its interval is the separation at opening, taken "
+                    "horizontally (the height between canopies is not counted)",
+                    k,
+                )
+            )
         if spot.window is not None and not spot.reaches:
             warnings.append(
                 SpotWarning(

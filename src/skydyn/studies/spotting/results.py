@@ -71,6 +71,8 @@ class SpotPlan:
     ground_altitude: float
     margin: float
     arrival_height: float
+    flying_side: str = "left"
+    """The side of the run the flying groups' patterns lie on."""
 
     def point(self, distance: float) -> tuple[float, float]:
         """The point ``distance`` [m] along the jump run, east and north of the target [m]."""
@@ -90,6 +92,7 @@ class SpotPlan:
             "red_light": self.red_light,
             "margin": self.margin,
             "arrival_height": self.arrival_height,
+            "flying_side": self.flying_side,
             "groups": [_group_dict(g) for g in self.groups],
             "warnings": [{"code": w.code, "message": w.message, "group": w.group} for w in self.warnings],
         }
