@@ -6,6 +6,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
+import re
 from pathlib import Path
 
 import pytest
@@ -398,3 +399,13 @@ def test_the_right_side_pattern_is_the_left_ones_mirror_image_in_calm_air():
         assert b.reach_margin == pytest.approx(a.reach_margin, abs=1e-6)
     with pytest.raises(ParameterError, match="flying side = 'up' is not 'left' or 'right'"):
         plan_spot(load, CALM, exit_altitude=EXIT, flying_side="up")
+
+
+def test_warnings_in_imperial_units_round_as_the_plan_prints(capsys):
+    argv = ["spot", "--groups", "belly:4,freefly:2,tracking:1,wingsuit:1", "--exit-altitude", "13500ft"]
+    assert main([*argv, "--units", "imperial"]) == 0
+    err = capsys.readouterr().err
+    assert "ft past the red light" in err and "ft margin" in err
+    assert not re.findall(r"\d+\.\d+ ft", err)  # whole feet, as the table prints distances
+    assert main(argv) == 0
+    assert re.search(r"exits \d+ m past the red light", capsys.readouterr().err)  # SI as stated

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import sys
 from typing import Any
 
@@ -167,7 +168,7 @@ def run(args: argparse.Namespace) -> int:
         **options,
     )
     for warning in plan.warnings:
-        print(f"skydyn spot: warning: {restate_message(warning.message, args.units)}", file=sys.stderr)
+        print(f"skydyn spot: warning: {warning_text(warning.message, args.units)}", file=sys.stderr)
     print(json.dumps(plan.to_dict()) if args.json else plan_text(plan, args.units))
     if args.plot:
         from ..plotting.jump import save_figure
@@ -176,6 +177,26 @@ def run(args: argparse.Namespace) -> int:
         save_figure(figure_spot(plan, args.units), args.plot)
         print(f"wrote {args.plot}", file=sys.stderr if args.json else sys.stdout)
     return 0
+
+
+#: A distance or speed in a plan's warning, as it states them (``1805 m``, ``12.3 m/s``).
+_WARNED = re.compile(r"(?<![\w.])(-?\d+(?:\.\d+)?) (m/s|m)\b(?!\^)")
+
+
+def warning_text(message: str, units: str) -> str:
+    """A plan's warning with its distances and speeds in ``units``, at the plan's own precision
+    (whole feet, as its table prints them; a speed to a tenth): a warning is read, not re-entered,
+    so it rounds where an input error's restatement keeps every digit."""
+    if units == "si":
+        return message
+
+    def restated(match: re.Match[str]) -> str:
+        value, unit = float(match[1]), match[2]
+        if unit == "m":
+            return format_quantity(value, "length", units)
+        return format_quantity(value, "speed", units, 1)
+
+    return restate_message(_WARNED.sub(restated, message), units)
 
 
 def _along(distance: float | None, units: str) -> str:
