@@ -139,6 +139,18 @@ def summary_text(
     return "\n".join(lines)
 
 
+def flight_plan_legs(
+    heading: float, turns: Sequence[tuple[float, float]], system: str, degree: str = " deg"
+) -> str:
+    """A freefall flight plan in words: ``"090° from exit, 270° below 9000 ft"`` (turn heights
+    [m above ground] in ``system``'s unit; headings [deg true] marked by ``degree``)."""
+    legs = [f"{heading:03.0f}{degree} from exit"]
+    legs += [
+        f"{turn:03.0f}{degree} below {format_quantity(height, 'length', system)}" for height, turn in turns
+    ]
+    return ", ".join(legs)
+
+
 def _bearing(east: float, north: float) -> str:
     """The bearing [deg true] of a position east and north of the origin."""
     return f"{math.degrees(math.atan2(east, north)) % 360.0:03.0f}°"
@@ -172,9 +184,8 @@ def _horizontal_lines(result: JumpResult, system: str) -> list[str]:
     steering = scenario.steering
     if scenario.jumper.lift_area > 0.0:  # a lifting jumper's flight plan, as flown
         first = aircraft.heading if steering.freefall_heading is None else steering.freefall_heading
-        legs = [f"{first:03.0f}° from exit"]
-        legs += [f"{heading:03.0f}° below {length(height)}" for height, heading in steering.freefall_turns]
-        lines.insert(1, f"  freefall flight {', '.join(legs)} (above the ground)")
+        legs = flight_plan_legs(first, steering.freefall_turns, system, "°")
+        lines.insert(1, f"  freefall flight {legs} (above the ground)")
     for label, east, north in (
         ("opening", s.opening_east, s.opening_north),
         ("landing" if s.landing_east is not None else "end", s.final_east, s.final_north),

@@ -14,6 +14,7 @@ from ..constants import FOOT
 from ..io.scenario_file import in_units
 from ..io.units import format_quantity, parse_quantity, restate_message
 from ..io.wind_text import KNOT
+from ..summary_text import flight_plan_legs
 from .options import add_units_option
 
 EXAMPLES = """examples:
@@ -251,9 +252,6 @@ def plan_text(plan: Any, units: str) -> str:
     )
     plans = [(k, spot) for k, spot in enumerate(plan.groups) if spot.flight.freefall_heading is not None]
     for k, spot in plans:
-        legs = [f"{spot.flight.freefall_heading:03.0f} deg from exit"]
-        legs += [
-            f"{heading:03.0f} deg below {length(height)}" for height, heading in spot.flight.freefall_turns
-        ]
-        lines.append(f"  {k + 1} {spot.group.label} flies {', '.join(legs)} (heights above the ground)")
+        legs = flight_plan_legs(spot.flight.freefall_heading, spot.flight.freefall_turns, units)
+        lines.append(f"  {k + 1} {spot.group.label} flies {legs} (heights above the ground)")
     return "\n".join(lines)
