@@ -20,16 +20,11 @@ import time
 
 import numpy as np
 from numba import njit
+from run import nasa_glenn_density  # the plain Python loop's air (benchmarks/run.py)
 
 CELLS, TOP, MASS, DRAG_AREA, G, DT = 200, 6000.0, 80.0, 0.7, 9.81, 0.05
 WIDTH = TOP / CELLS
 HALF_OVER_MASS = 0.5 / MASS
-
-
-def nasa_glenn_density(h: float) -> float:
-    """NASA Glenn's troposphere [kg/m^3] (as the benchmarks' plain Python loop)."""
-    t = 288.14 - 0.00649 * h
-    return 101.29e3 * (t / 288.08) ** 5.256 / (286.9 * t)
 
 
 def density_cells() -> np.ndarray:
