@@ -1,7 +1,8 @@
 """What interleaving jumps could gain: a model of the core's RK4 step, written alone, three ways.
 
-The model is the paper's freefall (quadratic drag, density from 200 cubic cells over 0-6 000 m,
-as ``density="interpolated"`` evaluates it), 2 000 jumps from random exits (3 000-6 000 m) to
+The model is the paper's freefall (quadratic drag, NASA Glenn's density from the core's own cubic
+cells over 0-6 000 m, ``skydyn.core.cells.density_cells``, as ``density="interpolated"``
+evaluates it), 2 000 jumps from random exits (3 000-6 000 m) to
 the ground with RK4 at dt 0.05 s, compiled with numba, the best of five repeats:
 
 - arrays: the stage states and derivatives in arrays, as the core keeps them;
@@ -20,26 +21,21 @@ import time
 
 import numpy as np
 from numba import njit
-from run import nasa_glenn_density  # the plain Python loop's air (benchmarks/run.py)
 
-CELLS, TOP, MASS, DRAG_AREA, G, DT = 200, 6000.0, 80.0, 0.7, 9.81, 0.05
-WIDTH = TOP / CELLS
+from skydyn import NasaGlenn
+from skydyn.core import layout as L
+from skydyn.core.cells import density_cells
+
+MASS, DRAG_AREA, G, DT = 80.0, 0.7, 9.81, 0.05
 HALF_OVER_MASS = 0.5 / MASS
-
-
-def density_cells() -> np.ndarray:
-    """The cubic through the density at u = 0, 1/3, 2/3, 1 of each cell (power basis in u)."""
-    u = np.array([0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0])
-    basis = np.vander(u, 4, increasing=True)
-    cells = np.empty((CELLS, 4))
-    for c in range(CELLS):
-        cells[c] = np.linalg.solve(basis, [nasa_glenn_density((c + x) * WIDTH) for x in u])
-    return cells
+_PIECES, CELL_TABLE = density_cells(NasaGlenn(), 0.0, 6000.0)
+_PIECE = _PIECES[_PIECES[:, L.P_FIRST_CELL] >= 0.0][0]  # 0-6 000 m lie in one smooth piece
+START, INVERSE_WIDTH, CELLS = _PIECE[L.P_START], _PIECE[L.P_INVERSE_WIDTH], int(_PIECE[L.P_CELLS])
 
 
 @njit(inline="always")
 def acceleration(cells, h, v):
-    s = h / WIDTH
+    s = (h - START) * INVERSE_WIDTH
     k = min(max(int(s), 0), CELLS - 1)
     u = s - k
     rho = cells[k, 0] + u * (cells[k, 1] + u * (cells[k, 2] + u * cells[k, 3]))
@@ -138,7 +134,7 @@ def rate(function, repeat: int = 5) -> float:
 
 
 def main() -> None:
-    cells = density_cells()
+    cells = CELL_TABLE
     exits = np.random.default_rng(1).uniform(3000.0, 6000.0, 2000)
     k, stage = np.empty((5, 2)), np.empty(2)
     one = rate(lambda: sum(in_arrays(cells, h, k, stage) for h in exits))
