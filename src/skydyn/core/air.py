@@ -210,6 +210,8 @@ def piece_density(q, qi, rows, cells, z):
         if k >= qi[L.QI_CELLS]:
             k = qi[L.QI_CELLS] - 1
         u = s - k
-        c = first + k
-        return cells[c, 0] + u * (cells[c, 1] + u * (cells[c, 2] + u * cells[c, 3]))
+        c = np.uint64(first + k)  # unsigned: no wraparound of a negative index to compute
+        # Estrin's scheme: two multiply-adds side by side, then one (two operations shorter than
+        # Horner's chain of three dependent multiply-adds).
+        return (cells[c, 0] + u * cells[c, 1]) + (u * u) * (cells[c, 2] + u * cells[c, 3])
     return density(q, qi, rows, z)

@@ -3,8 +3,8 @@
 Each smooth piece of the model (between its breakpoints) is cut into equal cells at most
 :data:`CELL_HEIGHT` tall, in each of which the density is the cubic through the model's density at
 four equally spaced heights; the error is measured in every cell and the cells halved until it is
-below :data:`CELL_TOLERANCE` (see :func:`density_cells`). The core evaluates a cell with a
-multiply-add chain instead of the model's ``pow``. This module needs numpy only.
+below :data:`CELL_TOLERANCE` (see :func:`density_cells`). The core evaluates a cell with four
+multiplies and three adds (Estrin's scheme) instead of the model's ``pow``. This module needs numpy only.
 """
 
 from __future__ import annotations
@@ -78,8 +78,9 @@ def density_cells(air: Any, low: float, high: float) -> tuple[NDArray[np.float64
             for i in range(1, 4):
                 coefficients = coefficients + values[:, i : i + 1] * _CUBIC[i]
             checks = np.minimum(bottoms[:, None] + width * _CHECKS, top)
-            fitted = coefficients[:, :1] + _CHECKS * (
-                coefficients[:, 1:2] + _CHECKS * (coefficients[:, 2:3] + _CHECKS * coefficients[:, 3:4])
+            # As the core evaluates it (Estrin's scheme).
+            fitted = (coefficients[:, :1] + _CHECKS * coefficients[:, 1:2]) + (_CHECKS * _CHECKS) * (
+                coefficients[:, 2:3] + _CHECKS * coefficients[:, 3:4]
             )
             error = float(np.max(np.abs(fitted / air.density(checks) - 1.0)))
             if error <= CELL_TOLERANCE:

@@ -28,6 +28,13 @@ from .hooks import python_fraction
 from .jit import jit
 
 
+#: The exponent beyond which an inflation law's exponential is below half an ulp of 1 (e^-40 =
+#: 4e-18 < 2^-54): the law's fraction there is exactly 1.0 (libm's expm1 returns -1 exactly below
+#: -56 ln 2 = -38.8), and returning it spares the call — a canopy flies most of its descent fully
+#: inflated.
+SATURATED = 40.0
+
+
 @jit(inline=True)
 def inflated_fraction(kind, a, b, start, c, s):
     """Inflated fraction [-] of canopy c at s [s] after line stretch.
@@ -38,7 +45,10 @@ def inflated_fraction(kind, a, b, start, c, s):
     if kind == L.INFLATION_EXPONENTIAL:
         if s <= 0.0:
             return 0.0
-        return -math.expm1(-s / a)
+        x = s / a
+        if x >= SATURATED:
+            return 1.0
+        return -math.expm1(-x)
     if kind == L.INFLATION_INSTANT:
         return 1.0 if s >= 0.0 else 0.0
     if kind == L.PYTHON_MODEL:
@@ -46,6 +56,8 @@ def inflated_fraction(kind, a, b, start, c, s):
     if s <= 0.0:
         return 0.0
     x = b * (s - a)
+    if x >= SATURATED:
+        return 1.0  # (1 - start) / (1 - start)
     if x >= 0.0:
         sigmoid = 1.0 / (1.0 + math.exp(-x))
     else:

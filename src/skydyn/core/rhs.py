@@ -3,7 +3,7 @@
 Kosaido et al. (2026), Eq. 9, 15 and 16, with the state of :mod:`skydyn.core.layout`::
 
     dh/dt = -v
-    dv/dt = g(h) - (CdA)_total(t, M) rho(h) v |v| / (2 m)
+    dv/dt = g(h) - rho(h) (CdA)_total(t, M) v |v| / (2 m)
 
 ``v |v|`` keeps the drag opposed to the motion should the speed change sign. The
 right-hand side mutates nothing but the derivative it is handed: deployments and line
@@ -33,15 +33,17 @@ RK4_STABILITY_LIMIT = L.RK4_STABILITY_LIMIT
 
 
 @jit(inline=True)
-def vertical_derivative(t, y, area, dydt, row, m):
-    """Write dy/dt of the vertical state (h, v) at t into ``dydt[row]``; (density, Mach number).
+def vertical_rates(t, h, v, y, area, m):
+    """(dh/dt, dv/dt, density, Mach number) of the vertical state at altitude h and downward speed v.
 
-    The density is the segment's smooth piece's (the altitude clamped to [lower, top]); the
-    Mach number is computed only for a jumper whose drag depends on it (0 otherwise).
+    ``y`` holds the same state (a drag schedule by height or speed reads it); ``area`` is the
+    canopies' drag area at t. The density is the segment's smooth piece's (the altitude clamped to
+    [lower, top]); the Mach number is computed only for a jumper whose drag depends on it (0
+    otherwise). The drag is ``rho (CdA v |v| / 2m)``: everything but the density is multiplied
+    first, so the density (the step's longest chain of dependent operations) meets one multiply
+    and one subtraction on its way into the derivative.
     """
     q, qi, rows, mach_table, cells = m[0], m[1], m[2], m[3], m[4]
-    h = y[L.ALTITUDE]
-    v = y[L.DOWNWARD_SPEED]
     mach = 0.0
     if qi[L.QI_MACH] != 0:
         mach = abs(v) / speed_of_sound(q, qi, rows, h)
@@ -57,9 +59,17 @@ def vertical_derivative(t, y, area, dydt, row, m):
         clamped = q[L.Q_LOWER]
     elif clamped > q[L.Q_TOP]:
         clamped = q[L.Q_TOP]
+    drag = total * q[L.Q_HALF_OVER_MASS] * v * abs(v)
     rho = piece_density(q, qi, rows, cells, clamped)
-    dydt[row, L.ALTITUDE] = -v
-    dydt[row, L.DOWNWARD_SPEED] = g - total * rho * v * abs(v) * q[L.Q_HALF_OVER_MASS]
+    return -v, g - rho * drag, rho, mach
+
+
+@jit(inline=True)
+def vertical_derivative(t, y, area, dydt, row, m):
+    """Write dy/dt of the vertical state (h, v) at t into ``dydt[row]``; (density, Mach number)."""
+    dh, dv, rho, mach = vertical_rates(t, y[L.ALTITUDE], y[L.DOWNWARD_SPEED], y, area, m)
+    dydt[row, L.ALTITUDE] = dh
+    dydt[row, L.DOWNWARD_SPEED] = dv
     return rho, mach
 
 

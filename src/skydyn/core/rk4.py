@@ -6,9 +6,11 @@ and uses ``y + k3/2``; see ``docs/paper.md``). The loops run over the jump's int
 (``QI_STATE``: the vertical two, or all ``N_STATE``), so a new state component needs no change here.
 
 Two forms: :func:`rk4_stages` for the main stepping loop, which reuses the derivative at the
-end of one step as k1 of the next and evaluates the right-hand side in one place so that numba
-inlines it once; and :func:`rk4_step`, a plain step from any point, for event location and the
-dense output between output points (one RK4 step from the point before).
+end of one step as k1 of the next and evaluates the full state's right-hand side in one place so
+that numba inlines it once (the vertical state's, small, is inlined per stage and its stages kept
+in registers: :func:`_vertical_stages`); and :func:`rk4_step`, a plain step from any point, for
+event location and the dense output between output points (one RK4 step from the point before).
+Both do the same operations in the same order, so that a step taken either way is the same step.
 """
 
 from __future__ import annotations
@@ -16,7 +18,7 @@ from __future__ import annotations
 from . import layout as L
 from .drag import canopy_area, canopy_area_at
 from .jit import jit
-from .rhs import derivative, derivative_at, rare_derivative
+from .rhs import derivative, derivative_at, rare_derivative, vertical_rates
 
 
 @jit(inline=True)
@@ -35,6 +37,41 @@ def _finish(y_new, stage, y, sixth, k, n):
 
 
 @jit(inline=True)
+def _vertical_stages(t, y, dt, k, area_half, area_end, t_new, area_new, y_new, stage, m):
+    """:func:`rk4_stages` for the vertical state: the same operations, on local variables.
+
+    The generic loop passes each stage's state and derivative through the arrays; here they stay
+    in registers (and are written to ``stage`` and ``k`` as well), which takes the store-to-load
+    round trips off the step's chain of dependent operations. The right-hand side is small enough
+    to be inlined four times.
+    """
+    h0, v0 = y[L.ALTITUDE], y[L.DOWNWARD_SPEED]
+    dh1, dv1 = k[0, L.ALTITUDE], k[0, L.DOWNWARD_SPEED]
+    half = 0.5 * dt
+    t_half = t + half
+    h, v = h0 + half * dh1, v0 + half * dv1
+    stage[L.ALTITUDE], stage[L.DOWNWARD_SPEED] = h, v
+    dh2, dv2, _, _ = vertical_rates(t_half, h, v, stage, area_half, m)
+    h, v = h0 + half * dh2, v0 + half * dv2
+    stage[L.ALTITUDE], stage[L.DOWNWARD_SPEED] = h, v
+    dh3, dv3, _, _ = vertical_rates(t_half, h, v, stage, area_half, m)
+    h, v = h0 + dt * dh3, v0 + dt * dv3
+    stage[L.ALTITUDE], stage[L.DOWNWARD_SPEED] = h, v
+    dh4, dv4, _, _ = vertical_rates(t + dt, h, v, stage, area_end, m)
+    sixth = dt / 6.0
+    h = h0 + sixth * (dh1 + 2.0 * dh2 + 2.0 * dh3 + dh4)
+    v = v0 + sixth * (dv1 + 2.0 * dv2 + 2.0 * dv3 + dv4)
+    y_new[L.ALTITUDE], y_new[L.DOWNWARD_SPEED] = h, v
+    stage[L.ALTITUDE], stage[L.DOWNWARD_SPEED] = h, v
+    dh5, dv5, rho, mach = vertical_rates(t_new, h, v, stage, area_new, m)
+    k[1, L.ALTITUDE], k[1, L.DOWNWARD_SPEED] = dh2, dv2
+    k[2, L.ALTITUDE], k[2, L.DOWNWARD_SPEED] = dh3, dv3
+    k[3, L.ALTITUDE], k[3, L.DOWNWARD_SPEED] = dh4, dv4
+    k[4, L.ALTITUDE], k[4, L.DOWNWARD_SPEED] = dh5, dv5
+    return rho, mach
+
+
+@jit(inline=True)
 def rk4_stages(t, y, dt, k, area_end, t_new, y_new, stage, m):
     """One RK4 step of length dt from (t, y) into ``y_new``, and the right-hand side at its end.
 
@@ -44,34 +81,25 @@ def rk4_stages(t, y, dt, k, area_end, t_new, y_new, stage, m):
     states. Returns the density, Mach number and canopy drag area at the step's end.
     """
     qi, canopy_f, canopy_i, opened, stretch = m[1], m[5], m[6], m[7], m[8]
-    vertical = qi[L.QI_STATE] == L.VERTICAL_STATE
     half = 0.5 * dt
     t_half = t + half
-    area_half = 0.0
+    area_half = canopy_area(t_half, qi, canopy_f, canopy_i, opened, stretch)
     area_new = area_end
+    if t_new != t + dt:
+        area_new = canopy_area(t_new, qi, canopy_f, canopy_i, opened, stretch)
+    if qi[L.QI_STATE] == L.VERTICAL_STATE:
+        rho, mach = _vertical_stages(t, y, dt, k, area_half, area_end, t_new, area_new, y_new, stage, m)
+        return rho, mach, area_new
     rho_new = mach_new = 0.0
     for s in range(1, 5):
-        if s == 1:
-            area_half = canopy_area(t_half, qi, canopy_f, canopy_i, opened, stretch)
-        elif s == 4 and t_new != t + dt:
-            area_new = canopy_area(t_new, qi, canopy_f, canopy_i, opened, stretch)
         if s <= 2:
             ts, area = t_half, area_half
-            if vertical:
-                _combine(stage, y, half, k, s - 1, L.VERTICAL_STATE)
-            else:
-                _combine(stage, y, half, k, s - 1, L.N_STATE)
+            _combine(stage, y, half, k, s - 1, L.N_STATE)
         elif s == 3:
             ts, area = t + dt, area_end
-            if vertical:
-                _combine(stage, y, dt, k, 2, L.VERTICAL_STATE)
-            else:
-                _combine(stage, y, dt, k, 2, L.N_STATE)
+            _combine(stage, y, dt, k, 2, L.N_STATE)
         else:
-            if vertical:
-                _finish(y_new, stage, y, dt / 6.0, k, L.VERTICAL_STATE)
-            else:
-                _finish(y_new, stage, y, dt / 6.0, k, L.N_STATE)
+            _finish(y_new, stage, y, dt / 6.0, k, L.N_STATE)
             ts, area = t_new, area_new
         rho, mach = derivative(ts, stage, area, k, s, m)
         if s == 4:
