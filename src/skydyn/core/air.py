@@ -80,15 +80,23 @@ def cached_row(q, qi, rows, x):
 @jit(inline=True)
 def layer_density(q, rows, r, x):
     """Air density [kg/m^3] by row r of a layer table at its coordinate x: T linear in x, p by the
-    row's power law and/or exponential (Q_OFFSET added to T for the density)."""
+    row's power law and/or exponential (Q_OFFSET added to T for the density).
+
+    ``rho = p_b / (R (T + offset)) (T / T_b)^n exp(a - b x)``: the quotient is taken beside the
+    power, which is the longest chain of a step in the exact density, and ``(T / T_b)^n`` is
+    ``exp(n ln(T / T_b))`` — libm's ``exp`` and ``log`` take a quarter less time in a chain than
+    its ``pow``, which spends the difference on correct rounding. Both change the density by a
+    few ulps (within 2e-15 relative of ``pow`` over the U.S. 1976 and NASA Glenn layers, whose
+    ``|n ln(T / T_b)|`` is at most about 10; ``tests/test_atmosphere.py``).
+    """
     temperature = rows[r, 1] + rows[r, 2] * (x - rows[r, 0])
-    # x**0 == 1 and exp(0) == 1 exactly, so skipping them leaves every bit as it was.
-    pressure = rows[r, 3]
+    rho = rows[r, 3] / (q[L.Q_GAS] * (temperature + q[L.Q_OFFSET]))
+    # An exponent 0 is a factor exactly 1 either way, so it is skipped.
     if rows[r, 5] != 0.0:
-        pressure = pressure * (temperature / rows[r, 4]) ** rows[r, 5]
+        rho = rho * math.exp(rows[r, 5] * math.log(temperature / rows[r, 4]))
     if rows[r, 6] != 0.0 or rows[r, 7] != 0.0:
-        pressure = pressure * math.exp(rows[r, 6] - rows[r, 7] * x)
-    return pressure / (q[L.Q_GAS] * (temperature + q[L.Q_OFFSET]))
+        rho = rho * math.exp(rows[r, 6] - rows[r, 7] * x)
+    return rho
 
 
 @jit(inline=True)

@@ -27,7 +27,6 @@ from .airspeed import speed_through_air
 from .hooks import python_fraction
 from .jit import jit
 
-
 #: The exponent beyond which an inflation law's exponential is below half an ulp of 1 (e^-40 =
 #: 4e-18 < 2^-54): the law's fraction there is exactly 1.0 (libm's expm1 returns -1 exactly below
 #: -56 ln 2 = -38.8), and returning it spares the call — a canopy flies most of its descent fully

@@ -24,7 +24,7 @@ from __future__ import annotations
 from . import layout as L
 from .air import density, piece_density, speed_of_sound
 from .drag import canopy_area, jumper_drag_area
-from .flight import airspeed, flight_derivative, flight_derivative_call, flight_relaxation_rate
+from .flight import airspeed, flight_derivative_call, flight_relaxation_rate
 from .gravity import gravity
 from .jit import jit
 from .schedule import schedule_factor
@@ -74,22 +74,11 @@ def vertical_derivative(t, y, area, dydt, row, m):
 
 
 @jit(inline=True)
-def derivative(t, y, area, dydt, row, m):
-    """Write dy/dt at (t, y) into ``dydt[row]``, given the canopies' drag area [m^2] at t.
-
-    Returns (density [kg/m^3], Mach number), which the caller reuses. A jump with horizontal
-    motion has the full state's right-hand side (:func:`skydyn.core.flight.flight_derivative`).
-    Everything is inlined: this is the stepping loop's form.
-    """
-    if m[1][L.QI_STATE] != L.VERTICAL_STATE:
-        return flight_derivative(t, y, area, dydt, row, m)
-    return vertical_derivative(t, y, area, dydt, row, m)
-
-
-@jit(inline=True)
 def rare_derivative(t, y, area, dydt, row, m):
-    """:func:`derivative` for the paths taken rarely: the same numbers, the full state's right-hand
-    side called rather than inlined (one compiled copy of it serves them all)."""
+    """Write dy/dt at (t, y) into ``dydt[row]``, given the canopies' drag area [m^2] at t; (density
+    [kg/m^3], Mach number). For the paths taken rarely: the full state's right-hand side is called
+    rather than inlined (one compiled copy of it serves them all); the stepping loop inlines its
+    own (:func:`skydyn.core.rk4.rk4_stages`)."""
     if m[1][L.QI_STATE] != L.VERTICAL_STATE:
         return flight_derivative_call(t, y, area, dydt, row, m)
     return vertical_derivative(t, y, area, dydt, row, m)
@@ -97,7 +86,7 @@ def rare_derivative(t, y, area, dydt, row, m):
 
 @jit()
 def derivative_at(t, y, dydt, row, m):
-    """:func:`derivative` with the canopies' drag area evaluated at t; for the paths taken rarely."""
+    """:func:`rare_derivative` with the canopies' drag area evaluated at t."""
     area = canopy_area(t, m[1], m[5], m[6], m[7], m[8])
     return rare_derivative(t, y, area, dydt, row, m)
 

@@ -17,8 +17,9 @@ from __future__ import annotations
 
 from . import layout as L
 from .drag import canopy_area, canopy_area_at
+from .flight import flight_derivative
 from .jit import jit
-from .rhs import derivative, derivative_at, rare_derivative, vertical_rates
+from .rhs import derivative_at, rare_derivative, vertical_rates
 
 
 @jit(inline=True)
@@ -101,7 +102,7 @@ def rk4_stages(t, y, dt, k, area_end, t_new, y_new, stage, m):
         else:
             _finish(y_new, stage, y, dt / 6.0, k, L.N_STATE)
             ts, area = t_new, area_new
-        rho, mach = derivative(ts, stage, area, k, s, m)
+        rho, mach = flight_derivative(ts, stage, area, k, s, m)
         if s == 4:
             rho_new, mach_new = rho, mach
     return rho_new, mach_new, area_new

@@ -217,8 +217,11 @@ class LayeredAtmosphere(Atmosphere):
             x = coordinate(z)
             base, t0, lapse, scale, tref, n, a, b = rows[find(bases, x)]
             t = t0 + lapse * (x - base)
-            p = scale * (t / tref) ** n * math.exp(a - b * x)
-            return p / (gas_constant * (t + offset))
+            # The core's operations (skydyn.core.air.layer_density), so that its numbers are these:
+            # the power as exp(n ln(T / T_ref)), a few ulps from ``**``.
+            rho = scale / (gas_constant * (t + offset))
+            rho = rho * math.exp(n * math.log(t / tref))
+            return rho * math.exp(a - b * x)
 
         return density
 
