@@ -107,6 +107,65 @@ def test_event_location_is_scipys_brentq_to_the_bit(h0, v0, step, fraction):
     assert abs(value(ours)) < 1e-9  # the event residual [m]
 
 
+def _stepping_jumps():
+    """Jumps whose canopy opens at exit and is inflating: the paper's law, a logistic one, Mach
+    drag with inverse-square gravity, a drag schedule, and one with wind (the full state)."""
+    from skydyn import LogisticInflation
+    from skydyn.models.gravity import InverseSquareGravity
+    from skydyn.models.schedule import DragSchedule
+    from skydyn.models.wind import WindProfile
+
+    def opening(**kwargs):
+        return Canopy(deploy_altitude=4000.0, line_stretch_time=0.0, **kwargs)
+
+    mach_jumper = Jumper(mass=90.0, drag_coefficient=HUMAN_FREEFALL, area=0.7)
+    return [
+        Scenario(canopies=(opening(),), exit_altitude=4000.0, atmosphere="nasa-glenn"),
+        Scenario(canopies=(opening(inflation=LogisticInflation(1.0, 4.0)),), exit_altitude=4000.0),
+        Scenario(
+            jumper=mach_jumper, canopies=(opening(),), exit_altitude=4000.0, gravity=InverseSquareGravity()
+        ),
+        Scenario(
+            jumper=Jumper(mass=80.0, drag_schedule=DragSchedule("height", ((3000.0, 0.7), (1000.0, 0.4)))),
+            canopies=(opening(),),
+            exit_altitude=4000.0,
+        ),
+        Scenario(canopies=(opening(),), exit_altitude=4000.0, wind=WindProfile.constant(8.0, 250.0)),
+    ]
+
+
+@settings(max_examples=examples(200), deadline=None)
+@given(
+    st.integers(0, 4),
+    st.floats(500.0, 3900.0),
+    st.floats(0.0, 80.0),
+    st.floats(0.0, 6.0),
+    st.sampled_from([0.01, 0.05, 0.2]),
+    st.floats(0.0, 1.0),
+)
+def test_the_stepping_loops_step_is_the_plain_step_to_the_bit(which, h, v, t, dt, short):
+    """The stepping loop's RK4 (the vertical state's stages on local variables, the full state's
+    through the arrays) and the plain step used by event location and the dense output are the same
+    operations: the same state to the bit, and k1 of the next step is the derivative there."""
+    jump = open_jump(_stepping_jumps()[which])
+    _segment(jump)
+    m, core = jump.m, jump.core
+    y = jump.y.copy()
+    y[L.ALTITUDE], y[L.DOWNWARD_SPEED] = h, v
+    k, stage, y_new = np.zeros((5, L.N_STATE)), np.zeros(L.N_STATE), np.zeros(L.N_STATE)
+    core.derivative_at(t, y, k, 0, m)
+    # A whole step, or a segment's last one, to its end time (which t + step may miss by an ulp).
+    t_new = t + dt if short < 0.5 else t + dt * short
+    step = dt if short < 0.5 else t_new - t
+    area_end = core.canopy_area_at(t + step, m[1], m[5], m[6], m[7], m[8])
+    rho, _, area_new = core.rk4_stages(t, y, step, k, area_end, t_new, y_new, stage, m)
+    assert np.array_equal(y_new, _step(jump, t, y, step))
+    end = np.zeros((1, L.N_STATE))
+    core.derivative_at(t_new, y_new, end, 0, m)
+    assert np.array_equal(k[4], end[0])
+    assert area_new == core.canopy_area_at(t_new, m[1], m[5], m[6], m[7], m[8]) and rho > 0.0
+
+
 def test_a_bracket_without_a_sign_change_is_reported():
     jump = open_jump(FREE_FALL)
     _segment(jump)

@@ -86,8 +86,9 @@ def layer_density(q, rows, r, x):
     power, which is the longest chain of a step in the exact density, and ``(T / T_b)^n`` is
     ``exp(n ln(T / T_b))`` — libm's ``exp`` and ``log`` take a quarter less time in a chain than
     its ``pow``, which spends the difference on correct rounding. Both change the density by a
-    few ulps (within 2e-15 relative of ``pow`` over the U.S. 1976 and NASA Glenn layers, whose
-    ``|n ln(T / T_b)|`` is at most about 10; ``tests/test_atmosphere.py``).
+    few ulps: within 2e-15 relative of the ``pow`` form over the U.S. 1976 and NASA Glenn layers,
+    whose ``|n ln(T / T_b)|`` is at most about 3 (measured: 7.8e-16; ``tests/test_atmosphere.py``).
+    The layered models' scalar density does the same operations.
     """
     temperature = rows[r, 1] + rows[r, 2] * (x - rows[r, 0])
     rho = rows[r, 3] / (q[L.Q_GAS] * (temperature + q[L.Q_OFFSET]))
