@@ -5,8 +5,9 @@ cells over 0-6 000 m, ``skydyn.core.cells.density_cells``, as ``density="interpo
 evaluates it), 2 000 jumps from random exits (3 000-6 000 m) to
 the ground with RK4 at dt 0.05 s, compiled with numba, the best of five repeats:
 
-- arrays: the stage states and derivatives in arrays, as the core keeps them;
-- registers: the same arithmetic on local variables;
+- arrays: the stage states and derivatives in arrays, as the core keeps the full state's (and
+  kept the vertical state's until 2026-12-24);
+- registers: the same arithmetic on local variables, as the core's vertical stages are now;
 - lanes of 2, 4, 8 and 16 jumps stepped together, each RK4 stage computed for every lane before
   the next stage, so that the processor overlaps the jumps' chains of dependent operations.
 
@@ -38,8 +39,8 @@ def acceleration(cells, h, v):
     s = (h - START) * INVERSE_WIDTH
     k = min(max(int(s), 0), CELLS - 1)
     u = s - k
-    rho = cells[k, 0] + u * (cells[k, 1] + u * (cells[k, 2] + u * cells[k, 3]))
-    return G - DRAG_AREA * rho * v * abs(v) * HALF_OVER_MASS
+    rho = (cells[k, 0] + u * cells[k, 1]) + (u * u) * (cells[k, 2] + u * cells[k, 3])
+    return G - rho * (DRAG_AREA * HALF_OVER_MASS * v * abs(v))
 
 
 @njit(nogil=True, error_model="numpy")
