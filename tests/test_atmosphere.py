@@ -305,8 +305,8 @@ def test_vectorised_density_equals_the_fast_one_elementwise(model, fractions):
 def test_the_layer_power_as_exp_of_a_log_is_within_2e15_of_the_power(name, offset):
     """The scalar density (the core's operations) takes (T/T_ref)^n as exp(n ln(T/T_ref)); the
     vectorised one takes numpy's power. Each rounds a few times (ln, the product n ln, exp, the
-    quotient; |n ln(T/T_ref)| <= 3 on these layers, so the product's rounding is at most 4.4e-16
-    of the result): together within 2e-15. Measured: 7.8e-16 at most."""
+    quotient; |n ln(T/T_ref)| is at most 3.02 on these layers, so the product's rounding is at
+    most 4.5e-16 of the result): together within 2e-15. Measured: 7.8e-16 at most."""
     air = get_atmosphere(name, temperature_offset=offset)
     z = np.linspace(air.min_altitude, air.max_altitude, 20_001)
     fast = air.density_function()

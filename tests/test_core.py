@@ -126,7 +126,7 @@ def _stepping_jumps():
             jumper=mach_jumper, canopies=(opening(),), exit_altitude=4000.0, gravity=InverseSquareGravity()
         ),
         Scenario(
-            jumper=Jumper(mass=80.0, drag_schedule=DragSchedule("height", ((3000.0, 0.7), (1000.0, 0.4)))),
+            jumper=Jumper(mass=80.0, drag_schedule=DragSchedule("height", ((4000.0, 0.7), (400.0, 0.4)))),
             canopies=(opening(),),
             exit_altitude=4000.0,
         ),
@@ -152,6 +152,11 @@ def test_the_stepping_loops_step_is_the_plain_step_to_the_bit(which, h, v, t, dt
     m, core = jump.m, jump.core
     y = jump.y.copy()
     y[L.ALTITUDE], y[L.DOWNWARD_SPEED] = h, v
+    # The segment's wind and heading, and its piece of the drag schedule, as the phase loop fixes them.
+    core.fix_flight(y, jump.jf, jump.ji, jump.winds, m)
+    core.fix_schedule(t, y, True, jump.ji, jump.schedule, m[0], m[1])
+    assert which != 3 or (m[1][L.QI_SCHEDULE] != L.SCHEDULE_NONE and m[0][L.Q_SCHEDULE_SLOPE] != 0.0)
+    assert which != 4 or m[1][L.QI_STATE] == L.N_STATE
     k, stage, y_new = np.zeros((5, L.N_STATE)), np.zeros(L.N_STATE), np.zeros(L.N_STATE)
     core.derivative_at(t, y, k, 0, m)
     # A whole step, or a segment's last one, to its end time (which t + step may miss by an ulp).

@@ -55,3 +55,24 @@ def test_registry_and_errors():
         get_inflation("logistc")
     with pytest.raises(ParameterError, match=r"tau = -1 s is outside the valid range \(0, 600\] s"):
         ExponentialInflation(-1.0)
+
+
+@pytest.mark.parametrize(
+    "law", [ExponentialInflation(0.3), ExponentialInflation(2.5), LogisticInflation(1.0, 5.0)]
+)
+def test_past_saturation_the_core_returns_what_the_formula_would(law):
+    """The core returns 1.0 without evaluating a law once its exponent passes ``SATURATED`` (40:
+    e^-40 is below half an ulp of 1); the law's own formula gives exactly 1.0 there too, and on
+    either side of the threshold the two agree to the bit."""
+    import numpy as np
+
+    from skydyn.core.drag import SATURATED, inflated_fraction
+
+    kind, a, b, start = law.core_model()
+    scale = a if b == 0.0 else 1.0 / b  # the exponent is s / tau, or rate (s - midpoint)
+    offset = 0.0 if b == 0.0 else a
+    for x in np.concatenate([np.linspace(SATURATED - 5.0, SATURATED + 5.0, 2001), [1e3, 1e9]]):
+        s = offset + x * scale
+        assert inflated_fraction.py_func(kind, a, b, start, 0, s) == law.fraction(s)
+        if x >= SATURATED:
+            assert law.fraction(s) == 1.0

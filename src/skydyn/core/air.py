@@ -84,8 +84,9 @@ def layer_density(q, rows, r, x):
 
     ``rho = p_b / (R (T + offset)) (T / T_b)^n exp(a - b x)``: the quotient is taken beside the
     power, which is the longest chain of a step in the exact density, and ``(T / T_b)^n`` is
-    ``exp(n ln(T / T_b))`` — libm's ``exp`` and ``log`` take a quarter less time in a chain than
-    its ``pow``, which spends the difference on correct rounding. Both change the density by a
+    ``exp(n ln(T / T_b))`` — libm's ``exp`` and ``log`` take about 15 % less time in a chain than
+    its ``pow`` (26.8 against 31.4 ns, measured), which carries extra precision to stay within
+    about half an ulp. Both change the density by a
     few ulps: within 2e-15 relative of the ``pow`` form over the U.S. 1976 and NASA Glenn layers,
     whose ``|n ln(T / T_b)|`` is at most about 3 (measured: 7.8e-16; ``tests/test_atmosphere.py``).
     The layered models' scalar density does the same operations.

@@ -4,7 +4,8 @@ Each smooth piece of the model (between its breakpoints) is cut into equal cells
 :data:`CELL_HEIGHT` tall, in each of which the density is the cubic through the model's density at
 four equally spaced heights; the error is measured in every cell and the cells halved until it is
 below :data:`CELL_TOLERANCE` (see :func:`density_cells`). The core evaluates a cell with four
-multiplies and three adds (Estrin's scheme) instead of the model's ``pow``. This module needs numpy only.
+multiplies and three adds (Estrin's scheme) instead of the ``exp`` and ``log`` of a layer's power
+law. This module needs numpy only.
 """
 
 from __future__ import annotations

@@ -207,17 +207,17 @@ def flight_derivative(t, y, area, dydt, row, m):
             lift = lift * scale + canopy_lift_area
     vertical = jumper * scale + canopies
     horizontal = jumper * q[L.Q_HORIZONTAL_RATIO] * scale + canopies
-    # The forces over the density, q/rho = |V|^2 / 2 (over the mass and |V|): the density, the
-    # longest chain of dependent operations, is multiplied in last.
-    per = speed * q[L.Q_HALF_OVER_MASS]
+    # Drag and lift per unit mass are rho |V| (CdA V + C_L S |V| l) / 2m: everything but the
+    # density is multiplied first, and the density, the longest chain of dependent operations, last.
+    speed_over_2m = speed * q[L.Q_HALF_OVER_MASS]
     clamped = min(max(h, q[L.Q_LOWER]), q[L.Q_TOP])
     rho = piece_density(q, qi, rows, cells, clamped)
-    down = gravity(q, qi, h) - rho * (per * vertical * v)
-    east = -rho * (per * horizontal * re)
-    north = -rho * (per * horizontal * rn)
+    down = gravity(q, qi, h) - rho * (speed_over_2m * vertical * v)
+    east = -rho * (speed_over_2m * horizontal * re)
+    north = -rho * (speed_over_2m * horizontal * rn)
     if lift != 0.0:
         le, ln, lu = lift_direction(re, rn, v, de, dn, ce, cn, q[L.Q_BANK])
-        force = rho * (per * speed * lift)
+        force = rho * (speed_over_2m * speed * lift)
         east += force * le
         north += force * ln
         down -= force * lu

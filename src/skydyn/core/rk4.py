@@ -2,8 +2,9 @@
 
 Every stage evaluates the right-hand side, and so the density and drag area, at its own time
 and state; k4 uses ``y + dt k3`` (the paper's Algorithm 1 freezes the density for the whole step
-and uses ``y + k3/2``; see ``docs/paper.md``). The loops run over the jump's integrated components
-(``QI_STATE``: the vertical two, or all ``N_STATE``), so a new state component needs no change here.
+and uses ``y + k3/2``; see ``docs/paper.md``). The generic stage loop runs over all ``N_STATE``
+components, so a new state component needs no change here; a jump without horizontal motion
+integrates the vertical two, its stages written out on local variables (:func:`_vertical_stages`).
 
 Two forms: :func:`rk4_stages` for the main stepping loop, which reuses the derivative at the
 end of one step as k1 of the next and evaluates the full state's right-hand side in one place so
@@ -23,16 +24,16 @@ from .rhs import derivative_at, rare_derivative, vertical_rates
 
 
 @jit(inline=True)
-def _combine(target, y, a, k, row, n):
-    """``target = y + a k[row]`` over the first n components (n a literal: the loop unrolls)."""
-    for i in range(n):
+def _combine(target, y, a, k, row):
+    """``target = y + a k[row]`` over the full state (a literal bound: the loop unrolls)."""
+    for i in range(L.N_STATE):
         target[i] = y[i] + a * k[row, i]
 
 
 @jit(inline=True)
-def _finish(y_new, stage, y, sixth, k, n):
-    """The RK4 combination of k1-k4 into ``y_new`` (and the last stage's state)."""
-    for i in range(n):
+def _finish(y_new, stage, y, sixth, k):
+    """The RK4 combination of k1-k4 into ``y_new`` (and the last stage's state), over the full state."""
+    for i in range(L.N_STATE):
         y_new[i] = y[i] + sixth * (k[0, i] + 2.0 * k[1, i] + 2.0 * k[2, i] + k[3, i])
         stage[i] = y_new[i]
 
@@ -42,9 +43,10 @@ def _vertical_stages(t, y, dt, k, area_half, area_end, t_new, area_new, y_new, s
     """:func:`rk4_stages` for the vertical state: the same operations, on local variables.
 
     The generic loop passes each stage's state and derivative through the arrays; here they stay
-    in registers (and are written to ``stage`` and ``k`` as well), which takes the store-to-load
-    round trips off the step's chain of dependent operations. The right-hand side is small enough
-    to be inlined four times.
+    in registers, which takes the store-to-load round trips off the step's chain of dependent
+    operations. Each stage's state is still written to ``stage`` (a drag schedule by height or
+    speed reads it there), and the derivative at the end to ``k[4]``; rows 1-3 are not needed
+    after the step and are left alone. The right-hand side is small enough to be inlined four times.
     """
     h0, v0 = y[L.ALTITUDE], y[L.DOWNWARD_SPEED]
     dh1, dv1 = k[0, L.ALTITUDE], k[0, L.DOWNWARD_SPEED]
@@ -65,9 +67,6 @@ def _vertical_stages(t, y, dt, k, area_half, area_end, t_new, area_new, y_new, s
     y_new[L.ALTITUDE], y_new[L.DOWNWARD_SPEED] = h, v
     stage[L.ALTITUDE], stage[L.DOWNWARD_SPEED] = h, v
     dh5, dv5, rho, mach = vertical_rates(t_new, h, v, stage, area_new, m)
-    k[1, L.ALTITUDE], k[1, L.DOWNWARD_SPEED] = dh2, dv2
-    k[2, L.ALTITUDE], k[2, L.DOWNWARD_SPEED] = dh3, dv3
-    k[3, L.ALTITUDE], k[3, L.DOWNWARD_SPEED] = dh4, dv4
     k[4, L.ALTITUDE], k[4, L.DOWNWARD_SPEED] = dh5, dv5
     return rho, mach
 
@@ -77,9 +76,9 @@ def rk4_stages(t, y, dt, k, area_end, t_new, y_new, stage, m):
     """One RK4 step of length dt from (t, y) into ``y_new``, and the right-hand side at its end.
 
     ``k`` has five rows: ``k[0]`` holds k1 (the derivative at (t, y), known to the caller),
-    rows 1–3 receive k2–k4 and row 4 the derivative at (``t_new``, ``y_new``), k1 of the next
-    step. ``area_end`` is the canopies' drag area at t + dt; ``stage`` is scratch for the stage
-    states. Returns the density, Mach number and canopy drag area at the step's end.
+    rows 1–3 are the full state's k2–k4 and row 4 receives the derivative at (``t_new``,
+    ``y_new``), k1 of the next step. ``area_end`` is the canopies' drag area at t + dt; ``stage``
+    is scratch for the stage states. Returns the density, Mach number and canopy drag area at the step's end.
     """
     qi, canopy_f, canopy_i, opened, stretch = m[1], m[5], m[6], m[7], m[8]
     half = 0.5 * dt
@@ -95,12 +94,12 @@ def rk4_stages(t, y, dt, k, area_end, t_new, y_new, stage, m):
     for s in range(1, 5):
         if s <= 2:
             ts, area = t_half, area_half
-            _combine(stage, y, half, k, s - 1, L.N_STATE)
+            _combine(stage, y, half, k, s - 1)
         elif s == 3:
             ts, area = t + dt, area_end
-            _combine(stage, y, dt, k, 2, L.N_STATE)
+            _combine(stage, y, dt, k, 2)
         else:
-            _finish(y_new, stage, y, dt / 6.0, k, L.N_STATE)
+            _finish(y_new, stage, y, dt / 6.0, k)
             ts, area = t_new, area_new
         rho, mach = flight_derivative(ts, stage, area, k, s, m)
         if s == 4:

@@ -218,10 +218,14 @@ class LayeredAtmosphere(Atmosphere):
             base, t0, lapse, scale, tref, n, a, b = rows[find(bases, x)]
             t = t0 + lapse * (x - base)
             # The core's operations (skydyn.core.air.layer_density), so that its numbers are these:
-            # the power as exp(n ln(T / T_ref)), a few ulps from ``**``.
+            # the power as exp(n ln(T / T_ref)), a few ulps from ``**``; a factor that is exactly 1
+            # (n = 0, or a = b = 0) is skipped.
             rho = scale / (gas_constant * (t + offset))
-            rho = rho * math.exp(n * math.log(t / tref))
-            return rho * math.exp(a - b * x)
+            if n != 0.0:
+                rho = rho * math.exp(n * math.log(t / tref))
+            if a != 0.0 or b != 0.0:
+                rho = rho * math.exp(a - b * x)
+            return rho
 
         return density
 
